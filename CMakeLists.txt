@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+# Release is the default: deal.II's debug library is ten times slower.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+project(ifem CXX)
+
+foreach(_feature MPI TRILINOS P4EST)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "ifem needs deal.II configured with ${_feature}")
+  endif()
+endforeach()
+
+file(GLOB_RECURSE IFEM_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/base/*.cc
+  ${CMAKE_SOURCE_DIR}/source/io/*.cc
+  ${CMAKE_SOURCE_DIR}/source/fluid/*.cc
+  ${CMAKE_SOURCE_DIR}/source/solid/*.cc
+  ${CMAKE_SOURCE_DIR}/source/coupling/*.cc
+  ${CMAKE_SOURCE_DIR}/source/ifem/*.cc)
+
+# The library; its file is libifem.so, its target name differs from the app's.
+add_library(ifem_lib SHARED ${IFEM_SOURCES})
+set_target_properties(ifem_lib PROPERTIES OUTPUT_NAME ifem)
+target_include_directories(ifem_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(ifem_lib)
+
+# The application: `ifem scene.prm`.
+add_executable(ifem ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+target_link_libraries(ifem ifem_lib)
+deal_ii_setup_target(ifem)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ifem needs, and only those that are missing.
+# Idempotent: a second run does nothing but check. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  libdeal.ii-dev   # deal.II 9.4 with Trilinos, p4est, PETSc, METIS, HDF5, UMFPACK, MUMPS, Boost
+  numdiff          # numeric comparison of test output (deal.II's test macros need it)
+  cmake
+  g++
+  make
+  ccache           # makes rebuilds fast; optional, used when present
+  openmpi-bin      # mpirun for the MPI tests
+  python3          # benchmark scripts under contrib/bench
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-dependencies: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-dependencies: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq "${missing[@]}"

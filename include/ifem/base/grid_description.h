@@ -1,0 +1,47 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <string>
+
+namespace ifem
+{
+  using namespace dealii;
+
+  /**
+   * How a mesh is made: either a deal.II GridGenerator function named with its arguments
+   * (GridGenerator::generate_from_name_and_arguments) or a gmsh `.msh` file, then refined
+   * globally a number of times.
+   *
+   * The same description is used for the fluid box and (later) the solid's reference mesh; it
+   * lives in its own subsection of the parameter file, e.g. "Fluid grid".
+   */
+  struct GridDescription
+  {
+    /** Declares the entries in the current subsection of @p prm. */
+    static void
+    declare_parameters(ParameterHandler &prm,
+                       const std::string &default_generator = "hyper_cube",
+                       const std::string &default_arguments = "0: 1: false",
+                       const unsigned int default_refinements = 3);
+
+    /** Reads the entries from the current subsection of @p prm. */
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    /**
+     * Fills @p tria (which must be empty). Throws InputError naming @p section when the
+     * generator or its arguments are not understood or the mesh file cannot be read.
+     */
+    template <int dim>
+    void
+    create(Triangulation<dim> &tria) const;
+
+    std::string  section = "Grid";
+    std::string  generator;
+    std::string  arguments;
+    std::string  mesh_file;
+    unsigned int initial_refinements = 0;
+  };
+} // namespace ifem

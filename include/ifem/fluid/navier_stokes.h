@@ -1,0 +1,243 @@
+#pragma once
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <ifem/fluid/boundary_conditions.h>
+#include <ifem/fluid/fluid_parameters.h>
+
+#include <memory>
+#include <set>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    /**
+     * Incompressible Navier-Stokes on a fixed Eulerian mesh with the Taylor-Hood pair
+     * Q(k)^dim x Q(k-1):
+     *
+     *   rho (dv/dt + v . grad v) - div sigma(v, p) = f,   div v = 0,
+     *
+     * with Dirichlet (any component mask), traction and do-nothing boundaries. Time
+     * stepping is backward Euler or BDF2 (variable step), or the steady equations. The
+     * convective term is fully implicit (Newton), linearised (Oseen) or explicit (IMEX).
+     *
+     * Every step is written as Newton's method on the residual R(x) of the discrete
+     * equations: J dx = -R(x), x += dx, with x first set to the extrapolated velocity and the
+     * step's Dirichlet values. For the linear schemes one iteration is exact. J only changes
+     * when the scheme needs it: with IMEX (or Stokes) it depends on rho a0/dt alone, so it is
+     * assembled and factorised once and every later step costs one residual assembly and
+     * one back-substitution.
+     *
+     * The system is one Trilinos matrix (the pressure DoFs are known as an IndexSet) so that the direct solver (MUMPS) can factorise it. The FGMRES path
+     * assembles in addition a block-diagonal preconditioner matrix diag(A, M_p / (mu+gamma)).
+     *
+     * The class owns the fluid's DoFHandler, constraints, matrices and solution history; the
+     * triangulation belongs to the caller (the coupling will put particles on it).
+     */
+    template <int dim>
+    class NavierStokes
+    {
+    public:
+      NavierStokes(parallel::distributed::Triangulation<dim> &triangulation,
+                   const FluidParameters                     &parameters,
+                   BoundaryConditions<dim>                   &boundary_conditions,
+                   TimerOutput                               &timer);
+      ~NavierStokes();
+
+      /**
+       * Distributes DoFs, builds constraints and the sparsity pattern, sets v = 0 at
+       * @p start_time (with the Dirichlet values of that time).
+       */
+      void
+      setup(const double start_time = 0);
+
+      /** Sets the solution (and its history) to @p velocity (dim+1 components, p ignored). */
+      void
+      set_initial_velocity(const Function<dim> &velocity);
+
+      /**
+       * Solves the steady equations by Newton from a Stokes initial guess. Returns the
+       * number of Newton iterations. Throws RunAborted if Newton does not converge.
+       */
+      unsigned int
+      solve_steady();
+
+      /**
+       * Advances from the current time to @p new_time = time() + dt. Returns the number of
+       * nonlinear iterations (1 for the linear schemes).
+       */
+      unsigned int
+      advance(const double dt);
+
+      /** The time of the current solution. */
+      double
+      time() const
+      {
+        return current_time;
+      }
+
+      /** The l2 norm of the last step's residual before its last update. */
+      double
+      last_residual() const
+      {
+        return last_residual_norm;
+      }
+
+      /** max over cells of |v| dt / h, for the last step. */
+      double
+      cfl_number(const double dt) const;
+
+      /** Force the fluid exerts on boundary @p id (volume-integral form, see the .cc). */
+      Tensor<1, dim>
+      boundary_force(const types::boundary_id id) const;
+
+      /** Pressure at @p point (any rank may own it); an InputError if it is outside. */
+      double
+      pressure_at(const Point<dim> &point) const;
+
+      /** L2 error of velocity, H1 seminorm error of velocity and L2 error of pressure. */
+      std::array<double, 3>
+      errors_against(const Function<dim> &exact_solution) const;
+
+      /** Adds velocity, pressure, vorticity (and subdomain) to @p data_out. */
+      void
+      attach_output(DataOut<dim> &data_out) const;
+
+      const DoFHandler<dim> &
+      get_dof_handler() const
+      {
+        return dof_handler;
+      }
+
+      const Mapping<dim> &
+      get_mapping() const
+      {
+        return mapping;
+      }
+
+      const FESystem<dim> &
+      get_fe() const
+      {
+        return fe;
+      }
+
+      /** The current solution, with ghost entries; a pinned pressure is shifted to mean 0. */
+      const TrilinosWrappers::MPI::Vector &
+      solution() const
+      {
+        return pin_pressure ? normalised_solution : present_solution;
+      }
+
+      types::global_dof_index
+      n_dofs() const
+      {
+        return dof_handler.n_dofs();
+      }
+
+      /** The number of velocity and pressure DoFs. */
+      std::pair<types::global_dof_index, types::global_dof_index>
+      n_dofs_per_field() const
+      {
+        return {n_velocity_dofs, dof_handler.n_dofs() - n_velocity_dofs};
+      }
+
+      /** True when the pressure is fixed only up to a constant (and is normalised to mean 0). */
+      bool
+      pressure_is_pinned() const
+      {
+        return pin_pressure;
+      }
+
+    private:
+      /** What the residual and the Jacobian contain in one step. */
+      struct StepForm
+      {
+        double     mass_coefficient = 0; ///< a0 / dt (0 for steady)
+        Convection convection       = Convection::none;
+        bool       use_history      = false; ///< history and extrapolation vectors are set
+      };
+
+      void
+      make_constraints();
+      void
+      assemble(const StepForm &form, const bool assemble_matrix);
+      void
+      factorise_or_prepare();
+      void
+      solve_linear(TrilinosWrappers::MPI::Vector       &update,
+                   const TrilinosWrappers::MPI::Vector &rhs);
+      unsigned int
+      newton(const StepForm &form, const bool stokes_start);
+      /** Checks the new iterate for NaN/Inf and makes normalised_solution. */
+      void
+      accept_solution();
+      double
+      mean_pressure(const TrilinosWrappers::MPI::Vector &ghosted) const;
+
+      parallel::distributed::Triangulation<dim> &triangulation;
+      const FluidParameters                     &parameters;
+      BoundaryConditions<dim>                   &boundary_conditions;
+      TimerOutput                               &timer;
+      MPI_Comm                                   mpi_communicator;
+
+      FESystem<dim>   fe;
+      MappingQ<dim>   mapping;
+      DoFHandler<dim> dof_handler;
+
+      IndexSet                  locally_owned_dofs;
+      IndexSet                  locally_relevant_dofs;
+      IndexSet                  owned_pressure_dofs;
+      types::global_dof_index   n_velocity_dofs = 0;
+      bool                      pin_pressure    = false;
+      AffineConstraints<double> zero_constraints;    ///< hanging nodes, homogeneous Dirichlet
+      AffineConstraints<double> current_constraints; ///< hanging nodes, Dirichlet at time t
+
+      TrilinosWrappers::SparseMatrix system_matrix;
+      TrilinosWrappers::SparseMatrix preconditioner_matrix;
+      TrilinosWrappers::MPI::Vector  system_rhs;
+
+      TrilinosWrappers::MPI::Vector present_solution;  ///< ghosted, at current_time
+      TrilinosWrappers::MPI::Vector old_solution;      ///< ghosted, at current_time - dt_old
+      TrilinosWrappers::MPI::Vector history;           ///< ghosted: (a1 v^n + a2 v^n-1)/dt
+      TrilinosWrappers::MPI::Vector extrapolated;      ///< ghosted: the convecting velocity
+      TrilinosWrappers::MPI::Vector evaluation_point;  ///< ghosted: current Newton iterate
+
+      std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG>  amg;
+      std::unique_ptr<SolverControl>                      direct_control;
+
+      double       current_time        = 0;
+      double       last_dt             = 0;
+      unsigned int n_steps_taken       = 0;
+      double       last_residual_norm  = 0;
+      double       factorised_coefficient = -1; ///< a0/dt of the matrix in the solver
+      Convection   factorised_convection  = Convection::none;
+      bool         matrix_is_factorised   = false;
+      StepForm     last_form;                    ///< for boundary_force()
+      std::unique_ptr<FunctionParser<dim>> body_force;
+
+      TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
+      mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
+      mutable Vector<float>                           subdomain_indicator;
+    };
+  } // namespace fluid
+} // namespace ifem

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace ifem
+{
+  using namespace dealii;
+
+  /**
+   * What a scene is and how it runs, in the subsections "Scene", "Time" and "Output":
+   * its dimension and kind (which modules it builds), the time interval and step, and what
+   * it writes where. The physics of each module has its own subsections.
+   */
+  struct SceneParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    unsigned int dimension = 2;
+    std::string  kind      = "fluid";
+
+    double start_time = 0;
+    double end_time   = 1;
+    double time_step  = 1e-2;
+
+    std::string  output_directory = "output";
+    std::string  output_name      = "fluid";
+    unsigned int output_interval  = 10; ///< steps between VTU outputs; 0: none
+    unsigned int progress_interval = 10;
+    unsigned int subdivisions     = 0;  ///< of each cell in the VTU output; 0: the degree
+
+    std::string  exact_solution;         ///< dim+1 expressions, empty: none
+    unsigned int convergence_cycles = 1; ///< runs on successively refined meshes
+  };
+} // namespace ifem

@@ -1,0 +1,104 @@
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+
+#include <ifem/base/grid_description.h>
+#include <ifem/base/input_error.h>
+
+#include <fstream>
+
+namespace ifem
+{
+  void
+  GridDescription::declare_parameters(ParameterHandler  &prm,
+                                      const std::string &default_generator,
+                                      const std::string &default_arguments,
+                                      const unsigned int default_refinements)
+  {
+    prm.declare_entry("Generator",
+                      default_generator,
+                      Patterns::Anything(),
+                      "Name of a deal.II GridGenerator function (e.g. hyper_rectangle, "
+                      "subdivided_hyper_rectangle, channel_with_cylinder, hyper_ball). "
+                      "Ignored when a mesh file is given.");
+    prm.declare_entry("Arguments",
+                      default_arguments,
+                      Patterns::Anything(),
+                      "Arguments of the generator, separated by colons, in the order of "
+                      "the C++ function (points as comma-separated coordinates), e.g. "
+                      "'0, 0 : 1, 1 : true' for hyper_rectangle.");
+    prm.declare_entry("Mesh file",
+                      "",
+                      Patterns::Anything(),
+                      "A gmsh .msh file to read instead of calling the generator. "
+                      "Relative paths are taken from the working directory.");
+    prm.declare_entry("Initial global refinements",
+                      std::to_string(default_refinements),
+                      Patterns::Integer(0, 12),
+                      "Number of global refinements of the coarse mesh.");
+  }
+
+
+
+  void
+  GridDescription::parse_parameters(ParameterHandler &prm)
+  {
+    generator           = prm.get("Generator");
+    arguments           = prm.get("Arguments");
+    mesh_file           = prm.get("Mesh file");
+    initial_refinements = prm.get_integer("Initial global refinements");
+  }
+
+
+
+  template <int dim>
+  void
+  GridDescription::create(Triangulation<dim> &tria) const
+  {
+    if (!mesh_file.empty())
+      {
+        std::ifstream in(mesh_file);
+        IFEM_CHECK_INPUT(in.good(),
+                         section + "/Mesh file: cannot open '" + mesh_file + "'");
+        GridIn<dim> grid_in(tria);
+        try
+          {
+            grid_in.read_msh(in);
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(section + "/Mesh file: cannot read '" + mesh_file +
+                             "' as a " + std::to_string(dim) +
+                             "d gmsh mesh: " + e.what());
+          }
+      }
+    else
+      {
+        try
+          {
+            GridGenerator::generate_from_name_and_arguments(tria, generator, arguments);
+          }
+        catch (const ExceptionBase &e)
+          {
+            std::ostringstream info;
+            e.print_info(info);
+            throw InputError(section + "/Generator: cannot make a " + std::to_string(dim) +
+                             "d grid with generator '" + generator + "' and arguments '" +
+                             arguments + "': " + info.str());
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(section + "/Generator: cannot make a " + std::to_string(dim) +
+                             "d grid with generator '" + generator + "' and arguments '" +
+                             arguments + "': " + e.what());
+          }
+      }
+    IFEM_CHECK_INPUT(tria.n_active_cells() > 0,
+                     section + ": the grid description produced no cells");
+    tria.refine_global(initial_refinements);
+  }
+
+
+
+  template void GridDescription::create(Triangulation<2> &) const;
+  template void GridDescription::create(Triangulation<3> &) const;
+} // namespace ifem

@@ -1,0 +1,130 @@
+#include <ifem/base/input_error.h>
+#include <ifem/fluid/fluid_parameters.h>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    void
+    FluidParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Fluid");
+      {
+        prm.declare_entry("Velocity degree",
+                          "2",
+                          Patterns::Integer(2, 5),
+                          "Degree k of the Taylor-Hood pair Q(k)^dim x Q(k-1).");
+        prm.declare_entry("Mapping degree",
+                          "2",
+                          Patterns::Integer(1, 5),
+                          "Degree of the polynomial mapping; above 1, curved boundaries "
+                          "(a cylinder, a disk) follow the grid's manifold.");
+        prm.declare_entry("Density", "1", Patterns::Double(0, 1e30), "Fluid density rho.");
+        prm.declare_entry("Viscosity",
+                          "1",
+                          Patterns::Double(0, 1e30),
+                          "Dynamic viscosity mu (must be positive).");
+        prm.declare_entry("Viscous term",
+                          "laplacian",
+                          Patterns::Selection("laplacian|symmetric"),
+                          "laplacian: mu grad v:grad w, whose natural (do-nothing) condition "
+                          "mu dv/dn - p n = 0 lets a Poiseuille profile leave a channel; "
+                          "symmetric: 2 mu eps(v):eps(w), natural condition sigma n = 0.");
+        prm.declare_entry("Grad-div stabilisation",
+                          "0",
+                          Patterns::Double(0, 1e30),
+                          "gamma of the term gamma (div v)(div w); it also improves the "
+                          "pressure-mass Schur complement preconditioner.");
+        prm.declare_entry("Body force",
+                          "",
+                          Patterns::Anything(),
+                          "Force per unit volume, one expression of x, y, z, t per velocity "
+                          "component separated by ';' (e.g. '0; -981'). Empty: no body "
+                          "force term is assembled.");
+        prm.declare_entry("Time scheme",
+                          "bdf2",
+                          Patterns::Selection("steady|backward euler|bdf2"),
+                          "steady: the steady equations, one Newton solve; backward euler; "
+                          "bdf2 (second order, first step backward Euler).");
+        prm.declare_entry("Convection",
+                          "imex",
+                          Patterns::Selection("none|newton|oseen|imex"),
+                          "none: Stokes; newton: fully implicit; oseen: linearised about the "
+                          "extrapolated velocity; imex: explicit, extrapolated, so that the "
+                          "matrix is constant and its factorisation is reused every step.");
+        prm.declare_entry("Nonlinear tolerance",
+                          "1e-10",
+                          Patterns::Double(0, 1),
+                          "Newton stops when the l2 norm of the residual is below this.");
+        prm.declare_entry("Max nonlinear iterations",
+                          "20",
+                          Patterns::Integer(1, 1000),
+                          "Newton gives up (and the run stops) after this many iterations.");
+        prm.declare_entry("Linear solver",
+                          "direct",
+                          Patterns::Selection("direct|fgmres"),
+                          "direct: sparse LU (MUMPS), best below ~1e5 DoFs in 2D; fgmres: "
+                          "FGMRES with a block preconditioner (AMG on the velocity block, "
+                          "pressure mass matrix for the Schur complement).");
+        prm.declare_entry("Direct solver package",
+                          "Amesos_Mumps",
+                          Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"),
+                          "The Amesos package used by the direct solver.");
+        prm.declare_entry("Linear relative tolerance",
+                          "1e-8",
+                          Patterns::Double(0, 1),
+                          "FGMRES stops when the residual fell by this factor.");
+        prm.declare_entry("Max linear iterations",
+                          "500",
+                          Patterns::Integer(1, 100000),
+                          "FGMRES gives up after this many iterations.");
+      }
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    FluidParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Fluid");
+      {
+        velocity_degree = prm.get_integer("Velocity degree");
+        mapping_degree  = prm.get_integer("Mapping degree");
+        density         = prm.get_double("Density");
+        viscosity       = prm.get_double("Viscosity");
+        IFEM_CHECK_INPUT(viscosity > 0,
+                         "Fluid/Viscosity: must be positive (got " +
+                           prm.get("Viscosity") + ")");
+        IFEM_CHECK_INPUT(density > 0,
+                         "Fluid/Density: must be positive (got " + prm.get("Density") +
+                           ")");
+        viscous_form = prm.get("Viscous term") == "symmetric" ? ViscousForm::symmetric :
+                                                                ViscousForm::laplacian;
+        grad_div     = prm.get_double("Grad-div stabilisation");
+        body_force   = prm.get("Body force");
+
+        const std::string ts = prm.get("Time scheme");
+        time_scheme          = ts == "steady"         ? TimeScheme::steady :
+                               ts == "backward euler" ? TimeScheme::backward_euler :
+                                                        TimeScheme::bdf2;
+        const std::string c  = prm.get("Convection");
+        convection           = c == "none"   ? Convection::none :
+                               c == "newton" ? Convection::newton :
+                               c == "oseen"  ? Convection::oseen :
+                                               Convection::imex;
+        if (time_scheme == TimeScheme::steady && convection != Convection::none)
+          convection = Convection::newton; // the steady equations are solved by Newton
+
+        nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+        max_nonlinear_iterations = prm.get_integer("Max nonlinear iterations");
+        linear_solver = prm.get("Linear solver") == "fgmres" ? LinearSolver::fgmres :
+                                                               LinearSolver::direct;
+        direct_solver_package     = prm.get("Direct solver package");
+        linear_relative_tolerance = prm.get_double("Linear relative tolerance");
+        max_linear_iterations     = prm.get_integer("Max linear iterations");
+      }
+      prm.leave_subsection();
+    }
+  } // namespace fluid
+} // namespace ifem

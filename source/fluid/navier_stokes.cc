@@ -1,0 +1,740 @@
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/fluid/navier_stokes.h>
+
+#include <cmath>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    namespace
+    {
+      using VectorType = TrilinosWrappers::MPI::Vector;
+
+      /**
+       * Block upper-triangular preconditioner for the saddle-point matrix K = [A B^T; B 0]:
+       * z_p = -S~^{-1} r_p with S~ = -M_p / (mu + gamma), then z_u = A^{-1} (r_u - B^T z_p).
+       * Both inverses are one AMG cycle on the block-diagonal matrix diag(A, M_p/(mu+gamma)),
+       * whose blocks do not couple, so a cycle acts on each block separately.
+       */
+      class BlockTriangularPreconditioner
+      {
+      public:
+        BlockTriangularPreconditioner(const TrilinosWrappers::SparseMatrix  &system_matrix,
+                                      const TrilinosWrappers::PreconditionAMG &amg,
+                                      const IndexSet &owned_pressure_dofs,
+                                      const IndexSet &owned_dofs,
+                                      const MPI_Comm  comm)
+          : system_matrix(system_matrix)
+          , amg(amg)
+          , owned_pressure_dofs(owned_pressure_dofs)
+          , tmp(owned_dofs, comm)
+          , tmp2(owned_dofs, comm)
+        {}
+
+        void
+        vmult(VectorType &dst, const VectorType &src) const
+        {
+          // pressure part
+          tmp = 0;
+          for (const auto i : owned_pressure_dofs)
+            tmp(i) = src(i);
+          tmp.compress(VectorOperation::insert);
+          amg.vmult(dst, tmp);
+          tmp = 0;
+          for (const auto i : owned_pressure_dofs)
+            tmp(i) = -dst(i);
+          tmp.compress(VectorOperation::insert);
+          // velocity part: r_u - B^T z_p
+          system_matrix.vmult(tmp2, tmp);
+          tmp2.sadd(-1.0, 1.0, src);
+          for (const auto i : owned_pressure_dofs)
+            tmp2(i) = 0;
+          tmp2.compress(VectorOperation::insert);
+          amg.vmult(dst, tmp2);
+          for (const auto i : owned_pressure_dofs)
+            dst(i) = tmp(i);
+          dst.compress(VectorOperation::insert);
+        }
+
+      private:
+        const TrilinosWrappers::SparseMatrix  &system_matrix;
+        const TrilinosWrappers::PreconditionAMG &amg;
+        const IndexSet                        &owned_pressure_dofs;
+        mutable VectorType                     tmp, tmp2;
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    NavierStokes<dim>::NavierStokes(parallel::distributed::Triangulation<dim> &triangulation,
+                                    const FluidParameters                     &parameters,
+                                    BoundaryConditions<dim> &boundary_conditions,
+                                    TimerOutput             &timer)
+      : triangulation(triangulation)
+      , parameters(parameters)
+      , boundary_conditions(boundary_conditions)
+      , timer(timer)
+      , mpi_communicator(triangulation.get_communicator())
+      , fe(FE_Q<dim>(parameters.velocity_degree),
+           dim,
+           FE_Q<dim>(parameters.velocity_degree - 1),
+           1)
+      , mapping(parameters.mapping_degree)
+      , dof_handler(triangulation)
+    {
+      if (!parameters.body_force.empty())
+        body_force = make_parsed_function<dim>(parameters.body_force,
+                                               dim,
+                                               boundary_conditions.constants(),
+                                               "Fluid/Body force");
+    }
+
+
+
+    template <int dim>
+    NavierStokes<dim>::~NavierStokes()
+    {
+      dof_handler.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::setup(const double start_time)
+    {
+      TimerOutput::Scope scope(timer, "fluid: setup");
+      current_time = start_time;
+      boundary_conditions.set_time(start_time);
+      if (body_force)
+        body_force->set_time(start_time);
+
+      std::set<types::boundary_id> mesh_ids;
+      for (const auto id : triangulation.get_boundary_ids())
+        mesh_ids.insert(id);
+      mesh_ids = Utilities::MPI::compute_set_union(mesh_ids, mpi_communicator);
+      boundary_conditions.check_boundary_ids(mesh_ids);
+      pin_pressure = boundary_conditions.velocity_prescribed_everywhere(mesh_ids);
+
+      dof_handler.distribute_dofs(fe);
+      std::vector<unsigned int> block_component(dim + 1, 0);
+      block_component[dim] = 1;
+      // No component-wise renumbering: on a distributed mesh it makes the locally owned
+      // index sets non-contiguous, which deal.II 9.4's consensus algorithms (DataOut's
+      // ghost import) deadlock on. The pressure DoFs are kept as an IndexSet instead.
+
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
+      const FEValuesExtractors::Scalar pressure(dim);
+      owned_pressure_dofs = DoFTools::extract_dofs(dof_handler, fe.component_mask(pressure));
+      n_velocity_dofs =
+        DoFTools::count_dofs_per_fe_block(dof_handler, block_component)[0];
+
+      make_constraints();
+
+      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+      for (unsigned int c = 0; c < dim + 1; ++c)
+        for (unsigned int d = 0; d < dim + 1; ++d)
+          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+      {
+        TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
+                                                   locally_owned_dofs,
+                                                   locally_relevant_dofs,
+                                                   mpi_communicator);
+        DoFTools::make_sparsity_pattern(dof_handler,
+                                        coupling,
+                                        sparsity,
+                                        zero_constraints,
+                                        false,
+                                        Utilities::MPI::this_mpi_process(mpi_communicator));
+        sparsity.compress();
+        system_matrix.reinit(sparsity);
+      }
+      if (parameters.linear_solver == LinearSolver::fgmres)
+        {
+          for (unsigned int c = 0; c < dim + 1; ++c)
+            for (unsigned int d = 0; d < dim + 1; ++d)
+              coupling[c][d] = ((c < dim) == (d < dim)) ? DoFTools::always : DoFTools::none;
+          TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
+                                                     locally_owned_dofs,
+                                                     locally_relevant_dofs,
+                                                     mpi_communicator);
+          DoFTools::make_sparsity_pattern(dof_handler,
+                                          coupling,
+                                          sparsity,
+                                          zero_constraints,
+                                          false,
+                                          Utilities::MPI::this_mpi_process(
+                                            mpi_communicator));
+          sparsity.compress();
+          preconditioner_matrix.reinit(sparsity);
+        }
+
+      system_rhs.reinit(locally_owned_dofs, mpi_communicator);
+      for (auto *v : {&present_solution,
+                      &old_solution,
+                      &history,
+                      &extrapolated,
+                      &evaluation_point,
+                      &normalised_solution})
+        v->reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
+
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      current_constraints.distribute(owned);
+      present_solution = owned;
+      old_solution     = owned;
+      accept_solution();
+      matrix_is_factorised = false;
+      n_steps_taken        = 0;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::make_constraints()
+    {
+      types::global_dof_index pinned = numbers::invalid_dof_index;
+      if (pin_pressure)
+        {
+          const types::global_dof_index first =
+            owned_pressure_dofs.n_elements() > 0 ? *owned_pressure_dofs.begin() :
+                                                   dof_handler.n_dofs();
+          pinned = Utilities::MPI::min(first, mpi_communicator);
+        }
+
+      for (const bool homogeneous : {true, false})
+        {
+          AffineConstraints<double> &c = homogeneous ? zero_constraints : current_constraints;
+          c.clear();
+          c.reinit(locally_relevant_dofs);
+          DoFTools::make_hanging_node_constraints(dof_handler, c);
+          for (const auto &d : boundary_conditions.dirichlet())
+            for (const auto id : d.ids)
+              {
+                if (homogeneous)
+                  VectorTools::interpolate_boundary_values(
+                    mapping, dof_handler, id, Functions::ZeroFunction<dim>(dim + 1), c, d.mask);
+                else
+                  VectorTools::interpolate_boundary_values(
+                    mapping, dof_handler, id, *d.function, c, d.mask);
+              }
+          if (pinned != numbers::invalid_dof_index && locally_relevant_dofs.is_element(pinned) &&
+              !c.is_constrained(pinned))
+            c.add_line(pinned);
+          c.close();
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_initial_velocity(const Function<dim> &velocity)
+    {
+      AssertThrow(velocity.n_components == dim + 1, ExcDimensionMismatch(velocity.n_components, dim + 1));
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      VectorTools::interpolate(mapping, dof_handler, velocity, owned);
+      current_constraints.distribute(owned);
+      present_solution = owned;
+      old_solution     = owned;
+      accept_solution();
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble(const StepForm &form, const bool assemble_matrix)
+    {
+      TimerOutput::Scope scope(timer,
+                               assemble_matrix ? "fluid: assemble matrix and residual" :
+                                                 "fluid: assemble residual");
+
+      const bool assemble_preconditioner =
+        assemble_matrix && parameters.linear_solver == LinearSolver::fgmres;
+      if (assemble_matrix)
+        system_matrix = 0;
+      if (assemble_preconditioner)
+        preconditioner_matrix = 0;
+      system_rhs = 0;
+
+      const QGauss<dim>     quadrature(parameters.velocity_degree + 1);
+      const QGauss<dim - 1> face_quadrature(parameters.velocity_degree + 1);
+      UpdateFlags flags = update_values | update_gradients | update_JxW_values;
+      if (body_force)
+        flags |= update_quadrature_points;
+      FEValues<dim>     fe_values(mapping, fe, quadrature, flags);
+      FEFaceValues<dim> fe_face_values(mapping,
+                                       fe,
+                                       face_quadrature,
+                                       update_values | update_quadrature_points |
+                                         update_JxW_values);
+
+      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+      const unsigned int n_q           = quadrature.size();
+      const FEValuesExtractors::Vector velocities(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+
+      FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
+      FullMatrix<double>                   cell_preconditioner(dofs_per_cell, dofs_per_cell);
+      Vector<double>                       cell_rhs(dofs_per_cell);
+      std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
+
+      std::vector<Tensor<1, dim>> u(n_q), hist(n_q), w(n_q);
+      std::vector<Tensor<2, dim>> grad_u(n_q), grad_w(n_q);
+      std::vector<double>         div_u(n_q), p(n_q);
+      std::vector<Vector<double>> force_values(n_q, Vector<double>(dim));
+
+      std::vector<Tensor<1, dim>> phi_u(dofs_per_cell);
+      std::vector<Tensor<2, dim>> grad_phi_u(dofs_per_cell);
+      std::vector<double>         div_phi_u(dofs_per_cell), phi_p(dofs_per_cell);
+
+      const double rho   = parameters.density;
+      const double mu    = parameters.viscosity;
+      const double gamma = parameters.grad_div;
+      const bool   symmetric = parameters.viscous_form == ViscousForm::symmetric;
+      const double a0dt  = form.mass_coefficient;
+      const bool   has_traction = !boundary_conditions.traction().empty();
+      const double schur_scaling = 1.0 / (mu + gamma);
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            if (assemble_matrix)
+              cell_matrix = 0;
+            if (assemble_preconditioner)
+              cell_preconditioner = 0;
+            cell_rhs = 0;
+
+            fe_values[velocities].get_function_values(evaluation_point, u);
+            fe_values[velocities].get_function_gradients(evaluation_point, grad_u);
+            fe_values[velocities].get_function_divergences(evaluation_point, div_u);
+            fe_values[pressure].get_function_values(evaluation_point, p);
+            if (form.use_history && a0dt != 0)
+              fe_values[velocities].get_function_values(history, hist);
+            if (form.convection == Convection::oseen || form.convection == Convection::imex)
+              fe_values[velocities].get_function_values(extrapolated, w);
+            if (form.convection == Convection::imex)
+              fe_values[velocities].get_function_gradients(extrapolated, grad_w);
+            if (body_force)
+              body_force->vector_value_list(fe_values.get_quadrature_points(), force_values);
+
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double JxW = fe_values.JxW(q);
+                for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                  {
+                    phi_u[k]      = fe_values[velocities].value(k, q);
+                    grad_phi_u[k] = fe_values[velocities].gradient(k, q);
+                    div_phi_u[k]  = fe_values[velocities].divergence(k, q);
+                    phi_p[k]      = fe_values[pressure].value(k, q);
+                  }
+
+                // momentum residual: m . phi + T : grad phi + (gamma div u - p) div phi
+                Tensor<1, dim> m;
+                if (a0dt != 0)
+                  m = rho * a0dt * u[q] + (form.use_history ? rho * hist[q] : Tensor<1, dim>());
+                switch (form.convection)
+                  {
+                    case Convection::newton:
+                      m += rho * (grad_u[q] * u[q]);
+                      break;
+                    case Convection::oseen:
+                      m += rho * (grad_u[q] * w[q]);
+                      break;
+                    case Convection::imex:
+                      m += rho * (grad_w[q] * w[q]);
+                      break;
+                    case Convection::none:
+                      break;
+                  }
+                if (body_force)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    m[d] -= force_values[q][d];
+                const Tensor<2, dim> T =
+                  symmetric ? Tensor<2, dim>(mu * (grad_u[q] + transpose(grad_u[q]))) :
+                              Tensor<2, dim>(mu * grad_u[q]);
+                const double pressure_term = gamma * div_u[q] - p[q];
+
+                for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                  cell_rhs(i) -= (m * phi_u[i] + scalar_product(T, grad_phi_u[i]) +
+                                  pressure_term * div_phi_u[i] - div_u[q] * phi_p[i]) *
+                                 JxW;
+
+                if (!assemble_matrix)
+                  continue;
+                for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                  {
+                    Tensor<1, dim> mj = rho * a0dt * phi_u[j];
+                    if (form.convection == Convection::newton)
+                      mj += rho * (grad_phi_u[j] * u[q] + grad_u[q] * phi_u[j]);
+                    else if (form.convection == Convection::oseen)
+                      mj += rho * (grad_phi_u[j] * w[q]);
+                    const Tensor<2, dim> Tj =
+                      symmetric ? Tensor<2, dim>(mu * (grad_phi_u[j] + transpose(grad_phi_u[j]))) :
+                                  Tensor<2, dim>(mu * grad_phi_u[j]);
+                    for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                      {
+                        const double a_ij = mj * phi_u[i] + scalar_product(Tj, grad_phi_u[i]) +
+                                            gamma * div_phi_u[j] * div_phi_u[i];
+                        cell_matrix(i, j) +=
+                          (a_ij - phi_p[j] * div_phi_u[i] - div_phi_u[j] * phi_p[i]) * JxW;
+                        if (assemble_preconditioner)
+                          cell_preconditioner(i, j) +=
+                            (a_ij + schur_scaling * phi_p[i] * phi_p[j]) * JxW;
+                      }
+                  }
+              }
+
+            if (has_traction)
+              for (const auto f : cell->face_indices())
+                if (cell->face(f)->at_boundary())
+                  if (const auto *h = boundary_conditions.traction_on(cell->face(f)->boundary_id()))
+                    {
+                      fe_face_values.reinit(cell, f);
+                      for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
+                        {
+                          Tensor<1, dim> traction;
+                          for (unsigned int d = 0; d < dim; ++d)
+                            traction[d] = h->value(fe_face_values.quadrature_point(q), d);
+                          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                            cell_rhs(i) += traction * fe_face_values[velocities].value(i, q) *
+                                           fe_face_values.JxW(q);
+                        }
+                    }
+
+            cell->get_dof_indices(local_dof_indices);
+            if (assemble_matrix)
+              zero_constraints.distribute_local_to_global(
+                cell_matrix, cell_rhs, local_dof_indices, system_matrix, system_rhs);
+            else
+              zero_constraints.distribute_local_to_global(cell_rhs, local_dof_indices, system_rhs);
+            if (assemble_preconditioner)
+              zero_constraints.distribute_local_to_global(cell_preconditioner,
+                                                          local_dof_indices,
+                                                          preconditioner_matrix);
+          }
+
+      if (assemble_matrix)
+        system_matrix.compress(VectorOperation::add);
+      if (assemble_preconditioner)
+        preconditioner_matrix.compress(VectorOperation::add);
+      system_rhs.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::factorise_or_prepare()
+    {
+      if (parameters.linear_solver == LinearSolver::direct)
+        {
+          TimerOutput::Scope scope(timer, "fluid: factorise (direct)");
+          direct_control = std::make_unique<SolverControl>(1, 0);
+          direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+            *direct_control,
+            TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                            parameters.direct_solver_package));
+          direct_solver->initialize(system_matrix);
+        }
+      else
+        {
+          TimerOutput::Scope scope(timer, "fluid: build AMG");
+          TrilinosWrappers::PreconditionAMG::AdditionalData data;
+          data.elliptic              = false;
+          data.higher_order_elements = true;
+          data.smoother_sweeps       = 2;
+          data.aggregation_threshold = 0.02;
+          std::vector<std::vector<bool>> modes;
+          DoFTools::extract_constant_modes(dof_handler, ComponentMask(dim + 1, true), modes);
+          data.constant_modes = modes;
+          amg                 = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+          amg->initialize(preconditioner_matrix, data);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::solve_linear(VectorType &update, const VectorType &rhs)
+    {
+      if (parameters.linear_solver == LinearSolver::direct)
+        {
+          TimerOutput::Scope scope(timer, "fluid: back-substitute (direct)");
+          direct_solver->solve(update, rhs);
+        }
+      else
+        {
+          TimerOutput::Scope scope(timer, "fluid: FGMRES");
+          SolverControl control(parameters.max_linear_iterations,
+                                parameters.linear_relative_tolerance * rhs.l2_norm());
+          SolverFGMRES<VectorType> solver(control,
+                                          SolverFGMRES<VectorType>::AdditionalData(100));
+          BlockTriangularPreconditioner preconditioner(
+            system_matrix, *amg, owned_pressure_dofs, locally_owned_dofs, mpi_communicator);
+          update = 0;
+          try
+            {
+              solver.solve(system_matrix, update, rhs, preconditioner);
+            }
+          catch (const SolverControl::NoConvergence &e)
+            {
+              throw RunAborted("fluid: FGMRES did not converge in " +
+                               std::to_string(e.last_step) + " iterations (residual " +
+                               std::to_string(e.last_residual) +
+                               "); raise Fluid/Max linear iterations or use the direct solver");
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::newton(const StepForm &form, const bool stokes_start)
+    {
+      VectorType update(locally_owned_dofs, mpi_communicator);
+      VectorType iterate(locally_owned_dofs, mpi_communicator);
+      const bool nonlinear = form.convection == Convection::newton;
+
+      for (unsigned int it = 0; it <= parameters.max_nonlinear_iterations; ++it)
+        {
+          StepForm this_form = form;
+          if (stokes_start && it == 0)
+            this_form.convection = Convection::none;
+
+          // The matrix depends on the iterate only with Newton, on the step with Oseen.
+          const bool matrix_changes =
+            this_form.convection == Convection::newton ||
+            this_form.convection == Convection::oseen || !matrix_is_factorised ||
+            factorised_coefficient != this_form.mass_coefficient ||
+            factorised_convection != this_form.convection;
+
+          assemble(this_form, matrix_changes);
+          last_residual_norm = system_rhs.l2_norm();
+          if (!std::isfinite(last_residual_norm))
+            throw RunAborted("fluid: the residual is not finite at t = " +
+                             std::to_string(current_time));
+
+          if (this_form.convection == Convection::newton &&
+              last_residual_norm < parameters.nonlinear_tolerance)
+            {
+              last_form = form;
+              return it;
+            }
+          if (it == parameters.max_nonlinear_iterations)
+            break;
+
+          if (matrix_changes)
+            {
+              factorise_or_prepare();
+              matrix_is_factorised   = true;
+              factorised_coefficient = this_form.mass_coefficient;
+              factorised_convection  = this_form.convection;
+            }
+          solve_linear(update, system_rhs);
+          zero_constraints.distribute(update);
+
+          iterate = evaluation_point;
+          iterate += update;
+          evaluation_point = iterate;
+
+          if (!nonlinear) // one solve is exact for the linear schemes
+            {
+              last_form = form;
+              return 1;
+            }
+        }
+      throw RunAborted("fluid: Newton did not converge in " +
+                       std::to_string(parameters.max_nonlinear_iterations) +
+                       " iterations at t = " + std::to_string(current_time) +
+                       " (last residual " + std::to_string(last_residual_norm) +
+                       "); reduce the time step or raise Fluid/Max nonlinear iterations");
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::solve_steady()
+    {
+      boundary_conditions.set_time(current_time);
+      if (body_force)
+        body_force->set_time(current_time);
+      make_constraints();
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      owned = present_solution;
+      current_constraints.distribute(owned);
+      evaluation_point = owned;
+
+      StepForm form;
+      form.mass_coefficient = 0;
+      form.convection       = parameters.convection;
+      form.use_history      = false;
+      const unsigned int its =
+        newton(form, form.convection == Convection::newton /*Stokes initial guess*/);
+      present_solution = evaluation_point;
+      old_solution     = evaluation_point;
+      accept_solution();
+      return its;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::advance(const double dt)
+    {
+      Assert(dt > 0, ExcMessage("the time step must be positive"));
+      const double new_time = current_time + dt;
+      boundary_conditions.set_time(new_time);
+      if (body_force)
+        body_force->set_time(new_time);
+      if (boundary_conditions.dirichlet_is_time_dependent() || n_steps_taken == 0)
+        {
+          TimerOutput::Scope scope(timer, "fluid: boundary values");
+          make_constraints();
+        }
+
+      // BDF coefficients (variable step) and the extrapolation of the same order
+      const bool bdf2 = parameters.time_scheme == TimeScheme::bdf2 && n_steps_taken > 0;
+      double     a0 = 1, a1 = -1, a2 = 0, e1 = 1, e2 = 0;
+      if (bdf2)
+        {
+          const double omega = dt / last_dt;
+          a0                 = (1 + 2 * omega) / (1 + omega);
+          a1                 = -(1 + omega);
+          a2                 = omega * omega / (1 + omega);
+          e1                 = 1 + omega;
+          e2                 = -omega;
+        }
+
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      VectorType owned_old(locally_owned_dofs, mpi_communicator);
+      owned     = present_solution;
+      owned_old = old_solution;
+      {
+        VectorType h(owned);
+        h *= a1 / dt;
+        if (a2 != 0)
+          h.add(a2 / dt, owned_old);
+        history = h;
+      }
+      owned *= e1;
+      if (e2 != 0)
+        owned.add(e2, owned_old);
+      extrapolated = owned;
+      current_constraints.distribute(owned);
+      evaluation_point = owned;
+
+      StepForm form;
+      form.mass_coefficient = a0 / dt;
+      form.convection       = parameters.convection;
+      form.use_history      = true;
+      const unsigned int its = newton(form, false);
+
+      old_solution     = present_solution;
+      present_solution = evaluation_point;
+      last_dt          = dt;
+      current_time     = new_time;
+      ++n_steps_taken;
+      accept_solution();
+      return its;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::accept_solution()
+    {
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      owned = present_solution;
+      if (!std::isfinite(owned.l2_norm()))
+        throw RunAborted("fluid: the solution is not finite at t = " +
+                         std::to_string(current_time));
+      if (pin_pressure)
+        {
+          const double mean = mean_pressure(present_solution);
+          for (const auto i : owned_pressure_dofs)
+            owned(i) -= mean;
+          owned.compress(VectorOperation::insert);
+          normalised_solution = owned;
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    NavierStokes<dim>::mean_pressure(const VectorType &ghosted) const
+    {
+      const QGauss<dim>  quadrature(parameters.velocity_degree + 1);
+      FEValues<dim>      fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+      std::vector<double> p(quadrature.size());
+      double              integral = 0, volume = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(ghosted, p);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                integral += p[q] * fe_values.JxW(q);
+                volume += fe_values.JxW(q);
+              }
+          }
+      return Utilities::MPI::sum(integral, mpi_communicator) /
+             Utilities::MPI::sum(volume, mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    double
+    NavierStokes<dim>::cfl_number(const double dt) const
+    {
+      const QGauss<dim> quadrature(2);
+      FEValues<dim>     fe_values(mapping, fe, quadrature, update_values);
+      std::vector<Tensor<1, dim>> v(quadrature.size());
+      double                      cfl = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[FEValuesExtractors::Vector(0)].get_function_values(present_solution, v);
+            double vmax = 0;
+            for (const auto &vq : v)
+              vmax = std::max(vmax, vq.norm());
+            cfl = std::max(cfl, vmax * dt * parameters.velocity_degree /
+                                  cell->minimum_vertex_distance());
+          }
+      return Utilities::MPI::max(cfl, mpi_communicator);
+    }
+
+
+
+    template class NavierStokes<2>;
+    template class NavierStokes<3>;
+  } // namespace fluid
+} // namespace ifem

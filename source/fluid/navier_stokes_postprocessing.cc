@@ -1,0 +1,328 @@
+// What NavierStokes computes from a solution: forces on boundaries, point pressures, errors
+// against an exact solution, and its fields for output. Kept apart from the assembly and
+// solvers (navier_stokes.cc), which they do not touch.
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/fluid/navier_stokes.h>
+
+#include <unordered_set>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    namespace
+    {
+      /** Vorticity: the scalar dv/dx - du/dy in 2D, the vector curl v in 3D. */
+      template <int dim>
+      class VorticityPostprocessor : public DataPostprocessor<dim>
+      {
+      public:
+        void
+        evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &inputs,
+                              std::vector<Vector<double>> &computed) const override
+        {
+          for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
+            {
+              const auto &g = inputs.solution_gradients[q];
+              if (dim == 2)
+                computed[q](0) = g[1][0] - g[0][1];
+              else
+                {
+                  computed[q](0) = g[2][1] - g[1][2];
+                  computed[q](1) = g[0][2] - g[2][0];
+                  computed[q](2) = g[1][0] - g[0][1];
+                }
+            }
+        }
+
+        std::vector<std::string>
+        get_names() const override
+        {
+          return std::vector<std::string>(dim == 2 ? 1 : dim, "vorticity");
+        }
+
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        get_data_component_interpretation() const override
+        {
+          return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+            dim == 2 ? 1 : dim,
+            dim == 2 ? DataComponentInterpretation::component_is_scalar :
+                       DataComponentInterpretation::component_is_part_of_vector);
+        }
+
+        UpdateFlags
+        get_needed_update_flags() const override
+        {
+          return update_gradients;
+        }
+      };
+    } // namespace
+
+
+
+    /*
+     * The force on a boundary from the residual of the discrete momentum equation
+     * (Babuska-Miller / "volume" form): with w the finite element function that is e_c on the
+     * DoFs of the boundary and 0 elsewhere,
+     *
+     *   F_c = -R_u(v, p; w),   R_u = int rho (dv/dt + conv) . w + T(v) : grad w
+     *                                    + (gamma div v - p) div w - f . w,
+     *
+     * which is the force of the fluid on the body for the discrete solution; it converges at
+     * the rate of the energy error squared, faster than the surface integral of sigma n.
+     */
+    template <int dim>
+    Tensor<1, dim>
+    NavierStokes<dim>::boundary_force(const types::boundary_id id) const
+    {
+      // DoFs (per velocity component) on faces of boundary id, on all cells this rank sees
+      std::array<std::unordered_set<types::global_dof_index>, dim> on_boundary;
+      std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+              {
+                cell->face(f)->get_dof_indices(face_dofs);
+                for (unsigned int i = 0; i < face_dofs.size(); ++i)
+                  {
+                    const unsigned int c = fe.face_system_to_component_index(i).first;
+                    if (c < dim)
+                      on_boundary[c].insert(face_dofs[i]);
+                  }
+              }
+
+      const QGauss<dim> quadrature(parameters.velocity_degree + 1);
+      UpdateFlags       flags = update_values | update_gradients | update_JxW_values;
+      if (body_force)
+        flags |= update_quadrature_points;
+      FEValues<dim> fe_values(mapping, fe, quadrature, flags);
+
+      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+      const unsigned int n_q           = quadrature.size();
+      const FEValuesExtractors::Vector velocities(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      std::vector<types::global_dof_index> dofs(dofs_per_cell);
+
+      std::vector<Tensor<1, dim>> u(n_q), hist(n_q), w(n_q);
+      std::vector<Tensor<2, dim>> grad_u(n_q), grad_w(n_q);
+      std::vector<double>         div_u(n_q), p(n_q);
+      std::vector<Vector<double>> force_values(n_q, Vector<double>(dim));
+
+      const StepForm &form      = last_form;
+      const double    rho       = parameters.density;
+      const double    mu        = parameters.viscosity;
+      const double    gamma     = parameters.grad_div;
+      const bool      symmetric = parameters.viscous_form == ViscousForm::symmetric;
+
+      Tensor<1, dim> force;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(dofs);
+            bool touches = false;
+            for (unsigned int i = 0; i < dofs_per_cell && !touches; ++i)
+              {
+                const unsigned int c = fe.system_to_component_index(i).first;
+                touches = c < dim && on_boundary[c].count(dofs[i]) > 0;
+              }
+            if (!touches)
+              continue;
+
+            fe_values.reinit(cell);
+            fe_values[velocities].get_function_values(present_solution, u);
+            fe_values[velocities].get_function_gradients(present_solution, grad_u);
+            fe_values[velocities].get_function_divergences(present_solution, div_u);
+            fe_values[pressure].get_function_values(present_solution, p);
+            const bool transient = form.use_history && form.mass_coefficient != 0;
+            if (transient)
+              fe_values[velocities].get_function_values(history, hist);
+            if (form.convection == Convection::oseen || form.convection == Convection::imex)
+              fe_values[velocities].get_function_values(extrapolated, w);
+            if (form.convection == Convection::imex)
+              fe_values[velocities].get_function_gradients(extrapolated, grad_w);
+            if (body_force)
+              body_force->vector_value_list(fe_values.get_quadrature_points(), force_values);
+
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                Tensor<1, dim> m;
+                if (transient)
+                  m = rho * (form.mass_coefficient * u[q] + hist[q]);
+                if (form.convection == Convection::newton)
+                  m += rho * (grad_u[q] * u[q]);
+                else if (form.convection == Convection::oseen)
+                  m += rho * (grad_u[q] * w[q]);
+                else if (form.convection == Convection::imex)
+                  m += rho * (grad_w[q] * w[q]);
+                if (body_force)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    m[d] -= force_values[q][d];
+                const Tensor<2, dim> T =
+                  symmetric ? Tensor<2, dim>(mu * (grad_u[q] + transpose(grad_u[q]))) :
+                              Tensor<2, dim>(mu * grad_u[q]);
+                const double pressure_term = gamma * div_u[q] - p[q];
+
+                for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                  {
+                    const unsigned int c = fe.system_to_component_index(i).first;
+                    if (c >= dim || on_boundary[c].count(dofs[i]) == 0)
+                      continue;
+                    // w_i = e_c N_i
+                    force[c] -= (m * fe_values[velocities].value(i, q) +
+                                 scalar_product(T, fe_values[velocities].gradient(i, q)) +
+                                 pressure_term * fe_values[velocities].divergence(i, q)) *
+                                fe_values.JxW(q);
+                  }
+              }
+          }
+      for (unsigned int d = 0; d < dim; ++d)
+        force[d] = Utilities::MPI::sum(force[d], mpi_communicator);
+      return force;
+    }
+
+
+
+    template <int dim>
+    double
+    NavierStokes<dim>::pressure_at(const Point<dim> &point) const
+    {
+      double value = 0, found = 0;
+      try
+        {
+          const auto cell_and_point =
+            GridTools::find_active_cell_around_point(mapping, dof_handler, point);
+          if (cell_and_point.first.state() == IteratorState::valid &&
+              cell_and_point.first->is_locally_owned())
+            {
+              const Quadrature<dim> q(
+                GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
+              FEValues<dim>       fe_values(mapping, fe, q, update_values);
+              std::vector<double> p(1);
+              fe_values.reinit(cell_and_point.first);
+              fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution(), p);
+              value = p[0];
+              found = 1;
+            }
+        }
+      catch (...)
+        {
+          // not on this rank's part of the mesh
+        }
+      found = Utilities::MPI::sum(found, mpi_communicator);
+      value = Utilities::MPI::sum(value, mpi_communicator);
+      if (found == 0)
+        {
+          std::ostringstream s;
+          s << "the point (" << point << ") is not inside the fluid mesh";
+          throw InputError(s.str());
+        }
+      return value / found;
+    }
+
+
+
+    template <int dim>
+    std::array<double, 3>
+    NavierStokes<dim>::errors_against(const Function<dim> &exact_solution) const
+    {
+      const QGauss<dim> quadrature(parameters.velocity_degree + 2);
+      Vector<double>    cellwise(triangulation.n_active_cells());
+
+      const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0, dim), dim + 1);
+      const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
+
+      VectorTools::integrate_difference(mapping, dof_handler, solution(), exact_solution,
+                                        cellwise, quadrature, VectorTools::L2_norm,
+                                        &velocity_mask);
+      const double u_l2 =
+        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
+      VectorTools::integrate_difference(mapping, dof_handler, solution(), exact_solution,
+                                        cellwise, quadrature, VectorTools::H1_seminorm,
+                                        &velocity_mask);
+      const double u_h1 =
+        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::H1_seminorm);
+
+      // with a pinned pressure, compare with the exact pressure shifted to mean 0
+      double exact_mean = 0;
+      if (pin_pressure)
+        {
+          FEValues<dim> fe_values(mapping, fe, quadrature,
+                                  update_quadrature_points | update_JxW_values);
+          double        integral = 0, volume = 0;
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                fe_values.reinit(cell);
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  {
+                    integral += exact_solution.value(fe_values.quadrature_point(q), dim) *
+                                fe_values.JxW(q);
+                    volume += fe_values.JxW(q);
+                  }
+              }
+          exact_mean = Utilities::MPI::sum(integral, mpi_communicator) /
+                       Utilities::MPI::sum(volume, mpi_communicator);
+        }
+      TrilinosWrappers::MPI::Vector shifted(locally_owned_dofs, mpi_communicator);
+      shifted = solution();
+      for (const auto i : owned_pressure_dofs)
+        shifted(i) += exact_mean;
+      shifted.compress(VectorOperation::insert);
+      TrilinosWrappers::MPI::Vector shifted_ghosted(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
+      shifted_ghosted = shifted;
+      VectorTools::integrate_difference(mapping, dof_handler, shifted_ghosted, exact_solution,
+                                        cellwise, quadrature, VectorTools::L2_norm,
+                                        &pressure_mask);
+      const double p_l2 =
+        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
+      return {{u_l2, u_h1, p_l2}};
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::attach_output(DataOut<dim> &data_out) const
+    {
+      std::vector<std::string> names(dim, "velocity");
+      names.emplace_back("pressure");
+      std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation(
+        dim, DataComponentInterpretation::component_is_part_of_vector);
+      interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+      data_out.add_data_vector(dof_handler, solution(), names, interpretation);
+
+      if (!vorticity_postprocessor)
+        vorticity_postprocessor = std::make_unique<VorticityPostprocessor<dim>>();
+      data_out.add_data_vector(dof_handler, solution(), *vorticity_postprocessor);
+
+      subdomain_indicator.reinit(triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          subdomain_indicator(cell->active_cell_index()) = triangulation.locally_owned_subdomain();
+      data_out.add_data_vector(subdomain_indicator, "subdomain");
+    }
+
+
+
+#define IFEM_INSTANTIATE(dim)                                                               \
+  template Tensor<1, dim> NavierStokes<dim>::boundary_force(const types::boundary_id) const; \
+  template double         NavierStokes<dim>::pressure_at(const Point<dim> &) const;          \
+  template std::array<double, 3> NavierStokes<dim>::errors_against(const Function<dim> &)    \
+    const;                                                                                   \
+  template void NavierStokes<dim>::attach_output(DataOut<dim> &) const;
+
+    IFEM_INSTANTIATE(2)
+    IFEM_INSTANTIATE(3)
+#undef IFEM_INSTANTIATE
+  } // namespace fluid
+} // namespace ifem

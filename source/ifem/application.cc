@@ -1,0 +1,205 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <ifem/base/grid_description.h>
+#include <ifem/base/input_error.h>
+#include <ifem/fluid/boundary_conditions.h>
+#include <ifem/fluid/flow_functionals.h>
+#include <ifem/fluid/fluid_parameters.h>
+#include <ifem/ifem/application.h>
+#include <ifem/ifem/fluid_scene.h>
+#include <ifem/ifem/run_options.h>
+#include <ifem/ifem/scene_parameters.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace ifem
+{
+  namespace
+  {
+    const char *usage =
+      "Usage: ifem [options] scene.prm\n"
+      "\n"
+      "Runs the scene the parameter file describes (see prm/ for examples).\n"
+      "\n"
+      "Options:\n"
+      "  -h, --help              this text\n"
+      "  -p, --print-parameters  print every parameter with its default and documentation\n"
+      "  -s, --set S/E=value     override entry E of subsection S (nested: A/B/E=value),\n"
+      "                          after the file is read; may be repeated\n"
+      "      --no-timing         no timing table and no wall-clock figures (for tests)\n";
+
+    /** All parameters a scene may set, in one handler. */
+    void
+    declare_all(ParameterHandler &prm)
+    {
+      SceneParameters::declare_parameters(prm);
+      prm.enter_subsection("Fluid grid");
+      GridDescription::declare_parameters(prm, "hyper_cube", "0 : 1 : true", 3);
+      prm.leave_subsection();
+      fluid::FluidParameters::declare_parameters(prm);
+      fluid::BoundaryConditions<2>::declare_parameters(prm);
+      fluid::FlowFunctionals<2>::declare_parameters(prm);
+    }
+
+    /** "A/B/entry=value" as parameter-file text. */
+    std::string
+    override_as_prm(const std::string &assignment)
+    {
+      const auto eq = assignment.find('=');
+      IFEM_CHECK_INPUT(eq != std::string::npos,
+                       "--set '" + assignment + "': expected Subsection/Entry=value");
+      const std::string path  = assignment.substr(0, eq);
+      const std::string value = assignment.substr(eq + 1);
+      auto              parts = Utilities::split_string_list(path, '/');
+      IFEM_CHECK_INPUT(!parts.empty() && !parts.back().empty(),
+                       "--set '" + assignment + "': no entry name");
+      std::ostringstream text;
+      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+        text << "subsection " << parts[i] << "\n";
+      text << "set " << parts.back() << " = " << value << "\n";
+      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+        text << "end\n";
+      return text.str();
+    }
+
+    std::string
+    deal_ii_message(const ExceptionBase &e)
+    {
+      std::ostringstream info;
+      e.print_info(info);
+      // deal.II spreads its messages over several indented lines: make them one line
+      std::string        text, word;
+      std::istringstream words(info.str());
+      while (words >> word)
+        text += (text.empty() ? "" : " ") + word;
+      return text;
+    }
+  } // namespace
+
+
+
+  int
+  run_application(int argc, char **argv)
+  {
+    const bool   is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    RunOptions   options;
+    std::string  scene_file;
+    std::vector<std::string> overrides;
+
+    ParameterHandler prm;
+    declare_all(prm);
+
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string arg = argv[i];
+        if (arg == "-h" || arg == "--help")
+          {
+            if (is_root)
+              std::cout << usage;
+            return 0;
+          }
+        else if (arg == "-p" || arg == "--print-parameters")
+          {
+            if (is_root)
+              prm.print_parameters(std::cout, ParameterHandler::PRM);
+            return 0;
+          }
+        else if (arg == "-s" || arg == "--set")
+          {
+            if (i + 1 >= argc)
+              {
+                if (is_root)
+                  std::cerr << "ifem: " << arg << " needs Subsection/Entry=value\n";
+                return 1;
+              }
+            overrides.emplace_back(argv[++i]);
+          }
+        else if (arg == "--no-timing")
+          options.print_timing = false;
+        else if (!arg.empty() && arg[0] == '-')
+          {
+            if (is_root)
+              std::cerr << "ifem: unknown option '" << arg << "'\n" << usage;
+            return 1;
+          }
+        else if (scene_file.empty())
+          scene_file = arg;
+        else
+          {
+            if (is_root)
+              std::cerr << "ifem: only one scene file, got '" << scene_file << "' and '" << arg
+                        << "'\n";
+            return 1;
+          }
+      }
+    if (scene_file.empty())
+      {
+        if (is_root)
+          std::cerr << usage;
+        return 1;
+      }
+
+    try
+      {
+        {
+          std::ifstream in(scene_file);
+          IFEM_CHECK_INPUT(in.good(), "cannot open the scene file '" + scene_file + "'");
+        }
+        try
+          {
+            prm.parse_input(scene_file);
+            for (const auto &o : overrides)
+              prm.parse_input_from_string(override_as_prm(o), "--set " + o);
+          }
+        catch (const ExceptionBase &e)
+          {
+            throw InputError(deal_ii_message(e));
+          }
+
+        SceneParameters scene;
+        scene.parse_parameters(prm);
+
+        // write the parameters used next to the output
+        if (is_root)
+          {
+            std::filesystem::create_directories(scene.output_directory);
+            std::ofstream used(scene.output_directory + "/parameters_used.prm");
+            IFEM_CHECK_INPUT(used.good(), "Output/Directory: cannot write into '" +
+                                            scene.output_directory + "'");
+            used << "# Parameters of the run of " << scene_file << " (all entries)\n";
+            prm.print_parameters(used, ParameterHandler::ShortPRM);
+          }
+        MPI_Barrier(MPI_COMM_WORLD);
+
+        if (scene.dimension == 2)
+          {
+            FluidScene<2> s(prm, scene, options);
+            s.run();
+          }
+        else
+          {
+            FluidScene<3> s(prm, scene, options);
+            s.run();
+          }
+      }
+    catch (const InputError &e)
+      {
+        if (is_root)
+          std::cerr << "ifem: error in " << (scene_file.empty() ? "input" : scene_file) << ": "
+                    << e.what() << std::endl;
+        return 1;
+      }
+    catch (const RunAborted &e)
+      {
+        if (is_root)
+          std::cerr << "ifem: run stopped: " << e.what() << std::endl;
+        return 2;
+      }
+    return 0;
+  }
+} // namespace ifem

@@ -1,0 +1,253 @@
+#include <deal.II/base/timer.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/ifem/fluid_scene.h>
+#include <ifem/io/csv_table.h>
+#include <ifem/io/output_series.h>
+
+#include <cmath>
+#include <iomanip>
+
+namespace ifem
+{
+  template <int dim>
+  FluidScene<dim>::FluidScene(ParameterHandler      &prm,
+                              const SceneParameters &scene,
+                              const RunOptions      &options)
+    : scene(scene)
+    , options(options)
+    , mpi_communicator(MPI_COMM_WORLD)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+  {
+    prm.enter_subsection("Fluid grid");
+    grid.section = "Fluid grid";
+    grid.parse_parameters(prm);
+    prm.leave_subsection();
+    fluid_parameters.parse_parameters(prm);
+    boundary_conditions.parse_parameters(prm);
+    functionals.parse_parameters(prm);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidScene<dim>::run()
+  {
+    for (unsigned int cycle = 0; cycle < scene.convergence_cycles; ++cycle)
+      run_cycle(cycle);
+
+    if (!scene.exact_solution.empty())
+      {
+        convergence.set_scientific("u L2", true);
+        convergence.set_scientific("u H1", true);
+        convergence.set_scientific("p L2", true);
+        for (const auto *c : {"u L2", "u H1", "p L2"})
+          convergence.set_precision(c, 4);
+        if (scene.convergence_cycles > 1)
+          {
+            convergence.evaluate_convergence_rates("u L2", "cells", ConvergenceTable::reduction_rate_log2, dim);
+            convergence.evaluate_convergence_rates("u H1", "cells", ConvergenceTable::reduction_rate_log2, dim);
+            convergence.evaluate_convergence_rates("p L2", "cells", ConvergenceTable::reduction_rate_log2, dim);
+          }
+        pcout << "\nErrors against the exact solution:\n";
+        if (pcout.is_active())
+          convergence.write_text(std::cout);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidScene<dim>::run_cycle(const unsigned int cycle)
+  {
+    // The timer must not outlive an exception (its destructor communicates), so errors
+    // are rethrown after it is gone.
+    std::exception_ptr error;
+    {
+      TimerOutput timer(mpi_communicator, pcout, TimerOutput::never, TimerOutput::wall_times);
+      try
+        {
+          run_cycle(cycle, timer);
+        }
+      catch (...)
+        {
+          error = std::current_exception();
+        }
+      if (!error && options.print_timing)
+        timer.print_summary();
+    }
+    if (error)
+      std::rethrow_exception(error);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidScene<dim>::run_cycle(const unsigned int cycle, TimerOutput &timer)
+  {
+    Timer wall_clock;
+
+    parallel::distributed::Triangulation<dim> triangulation(mpi_communicator);
+    grid.create(triangulation);
+    triangulation.refine_global(cycle);
+
+    boundary_conditions.set_time(scene.start_time);
+    fluid::NavierStokes<dim> fluid(triangulation, fluid_parameters, boundary_conditions, timer);
+    fluid.setup(scene.start_time);
+
+    const auto   n_fields = fluid.n_dofs_per_field();
+    const bool   steady   = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
+    const char  *scheme_names[] = {"steady", "backward Euler", "BDF2"};
+    const char  *convection_names[] = {"none (Stokes)", "Newton", "Oseen", "IMEX"};
+    pcout << "Fluid" << (scene.convergence_cycles > 1 ? " (cycle " + std::to_string(cycle) + ")" : "")
+          << ": " << triangulation.n_global_active_cells() << " cells, " << fluid.n_dofs()
+          << " DoFs (" << n_fields.first << " velocity + " << n_fields.second
+          << " pressure), Q" << fluid_parameters.velocity_degree << "/Q"
+          << fluid_parameters.velocity_degree - 1 << ", "
+          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n"
+          << "  time scheme: " << scheme_names[static_cast<int>(fluid_parameters.time_scheme)]
+          << ", convection: " << convection_names[static_cast<int>(fluid_parameters.convection)]
+          << ", linear solver: "
+          << (fluid_parameters.linear_solver == fluid::LinearSolver::direct ? "direct" : "FGMRES")
+          << "\n";
+    {
+      std::set<types::boundary_id> ids;
+      for (const auto id : triangulation.get_boundary_ids())
+        ids.insert(id);
+      ids = Utilities::MPI::compute_set_union(ids, mpi_communicator);
+      pcout << boundary_conditions.describe(ids);
+      if (fluid.pressure_is_pinned())
+        pcout << "  velocity prescribed on the whole boundary: pressure normalised to mean 0\n";
+    }
+
+    // Output: only the last cycle writes files
+    const bool         last_cycle = cycle + 1 == scene.convergence_cycles;
+    const std::string &dir        = scene.output_directory;
+    const bool         is_root    = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
+    io::OutputSeries   series(dir, scene.output_name, mpi_communicator);
+    auto               write_vtu = [&](const double t) {
+      if (!last_cycle || scene.output_interval == 0)
+        return;
+      TimerOutput::Scope scope(timer, "output: VTU");
+      DataOut<dim>       data_out;
+      data_out.attach_dof_handler(fluid.get_dof_handler());
+      fluid.attach_output(data_out);
+      const unsigned int sub = scene.subdivisions ? scene.subdivisions : fluid_parameters.velocity_degree;
+      data_out.build_patches(fluid.get_mapping(), sub, DataOut<dim>::curved_inner_cells);
+      series.write(data_out, t);
+    };
+
+    std::vector<std::string> columns = {"time"};
+    for (const auto &c : functionals.columns())
+      columns.push_back(c);
+    io::CSVTable csv(dir + "/" + scene.output_name + "_functionals.csv", columns,
+                     last_cycle && is_root && !functionals.empty());
+    std::vector<double> values;
+    auto                record_functionals = [&](const double t) {
+      if (functionals.empty())
+        return;
+      TimerOutput::Scope scope(timer, "fluid: functionals");
+      values = functionals.evaluate(fluid, fluid_parameters.density);
+      std::vector<double> row = {t};
+      row.insert(row.end(), values.begin(), values.end());
+      csv.add_row(row);
+    };
+    auto print_functionals = [&]() {
+      if (functionals.empty())
+        return;
+      const auto names = functionals.columns();
+      pcout << "  ";
+      for (unsigned int i = 0; i < names.size(); ++i)
+        pcout << names[i] << " = " << std::setprecision(8) << values[i]
+              << (i + 1 < names.size() ? ", " : "\n");
+    };
+
+    double t = scene.start_time;
+    try
+      {
+        if (steady)
+          {
+            const unsigned int its = fluid.solve_steady();
+            pcout << "  steady Newton: converged, final residual " << std::scientific
+                  << std::setprecision(1) << fluid.last_residual() << std::defaultfloat
+                  << (options.print_timing ? " (" + std::to_string(its) + " iterations)" : "")
+                  << "\n";
+            record_functionals(t);
+            print_functionals();
+            write_vtu(t);
+          }
+        else
+          {
+            record_functionals(t);
+            write_vtu(t);
+            const double       dt      = scene.time_step;
+            const unsigned int n_steps = static_cast<unsigned int>(
+              std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+            // the fluid starts at the scene's start time
+            for (unsigned int step = 1; step <= n_steps; ++step)
+              {
+                const double used_dt =
+                  step == n_steps ? scene.end_time - fluid.time() : dt;
+                const unsigned int its = fluid.advance(used_dt);
+                t                      = fluid.time();
+                record_functionals(t);
+                if (scene.progress_interval && (step % scene.progress_interval == 0 || step == n_steps))
+                  {
+                    pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
+                          << std::setprecision(4) << t << "  dt = " << std::setprecision(2) << used_dt
+                          << "  CFL = " << std::fixed << std::setprecision(3) << fluid.cfl_number(used_dt)
+                          << std::scientific << std::setprecision(2) << "  residual0 = " << fluid.last_residual()
+                          << std::defaultfloat;
+                    if (fluid_parameters.convection == fluid::Convection::newton)
+                      pcout << "  Newton its = " << its;
+                    if (options.print_timing)
+                      pcout << "  wall = " << std::fixed << std::setprecision(1) << wall_clock.wall_time() << " s"
+                            << std::defaultfloat;
+                    pcout << "\n";
+                  }
+                if (scene.output_interval && (step % scene.output_interval == 0 || step == n_steps))
+                  write_vtu(t);
+              }
+            pcout << "  final time " << t << "\n";
+            print_functionals();
+          }
+      }
+    catch (const RunAborted &)
+      {
+        pcout << "  run aborted at t = " << t << "; the last good state is in the output\n";
+        throw;
+      }
+
+    if (!scene.exact_solution.empty())
+      {
+        auto exact = make_parsed_function<dim>(scene.exact_solution, dim + 1,
+                                               boundary_conditions.constants(),
+                                               "Verification/Exact solution");
+        exact->set_time(t);
+        const auto errors = fluid.errors_against(*exact);
+        convergence.add_value("cycle", cycle);
+        convergence.add_value("cells", triangulation.n_global_active_cells());
+        convergence.add_value("dofs", fluid.n_dofs());
+        convergence.add_value("u L2", errors[0]);
+        convergence.add_value("u H1", errors[1]);
+        convergence.add_value("p L2", errors[2]);
+      }
+
+    if (options.print_timing)
+      {
+        pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
+              << " s" << std::defaultfloat << "\n";
+      }
+  }
+
+
+
+  template class FluidScene<2>;
+  template class FluidScene<3>;
+} // namespace ifem

@@ -1,0 +1,101 @@
+#include <ifem/base/input_error.h>
+#include <ifem/ifem/scene_parameters.h>
+
+namespace ifem
+{
+  void
+  SceneParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    {
+      prm.declare_entry("Dimension", "2", Patterns::Integer(2, 3), "Space dimension, 2 or 3.");
+      prm.declare_entry("Kind",
+                        "fluid",
+                        Patterns::Selection("fluid"),
+                        "What the scene builds and solves. fluid: Navier-Stokes alone.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time");
+    {
+      prm.declare_entry("Start time", "0", Patterns::Double(), "Time of the initial state.");
+      prm.declare_entry("End time", "1", Patterns::Double(), "The run stops at this time.");
+      prm.declare_entry("Time step", "0.01", Patterns::Double(0), "Constant time step dt.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory",
+                        "output",
+                        Patterns::Anything(),
+                        "Where the VTU/PVD files, the CSV time series and the parameters "
+                        "used are written; created if missing.");
+      prm.declare_entry("Name", "fluid", Patterns::Anything(), "Base name of the fluid files.");
+      prm.declare_entry("Interval",
+                        "10",
+                        Patterns::Integer(0),
+                        "Time steps between VTU outputs (the initial and final states are "
+                        "always written); 0: no VTU output at all.");
+      prm.declare_entry("Progress interval",
+                        "10",
+                        Patterns::Integer(0),
+                        "Time steps between progress lines; 0: none.");
+      prm.declare_entry("Subdivisions",
+                        "0",
+                        Patterns::Integer(0, 8),
+                        "Subdivisions of each cell in the VTU output; 0: the velocity "
+                        "degree (so that curved Q2 fields look right).");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Verification");
+    {
+      prm.declare_entry("Exact solution",
+                        "",
+                        Patterns::Anything(),
+                        "Exact velocity and pressure (dim+1 expressions of x, y, z, t, "
+                        "separated by ';', constants from 'Fluid boundary conditions/"
+                        "Constants'); when given, the final errors are printed.");
+      prm.declare_entry("Convergence cycles",
+                        "1",
+                        Patterns::Integer(1, 8),
+                        "Run the scene this many times, refining the mesh globally once "
+                        "more each time, and print the errors with their rates.");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  SceneParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    dimension = prm.get_integer("Dimension");
+    kind      = prm.get("Kind");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time");
+    start_time = prm.get_double("Start time");
+    end_time   = prm.get_double("End time");
+    time_step  = prm.get_double("Time step");
+    IFEM_CHECK_INPUT(time_step > 0, "Time/Time step: must be positive");
+    IFEM_CHECK_INPUT(end_time >= start_time,
+                     "Time/End time: must not be before Time/Start time");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    output_directory  = prm.get("Directory");
+    output_name       = prm.get("Name");
+    output_interval   = prm.get_integer("Interval");
+    progress_interval = prm.get_integer("Progress interval");
+    subdivisions      = prm.get_integer("Subdivisions");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Verification");
+    exact_solution     = prm.get("Exact solution");
+    convergence_cycles = prm.get_integer("Convergence cycles");
+    prm.leave_subsection();
+  }
+} // namespace ifem

@@ -1,0 +1,65 @@
+# ifem's test suite. Every test runs the `ifem` application (or, for unit tests, a small
+# program) and compares what it prints with a checked-in `.output` file through numdiff,
+# with the tolerances stated in the test's registration below.
+#
+#   ifem_add_prm_test(NAME name [NPROC n] [EXIT code] [ABS a] [REL r])
+#
+# runs `ifem --no-timing name.prm` in a fresh directory (with mpirun -np n when NPROC is
+# given), checks the exit status (default 0) and compares stdout+stderr with name.output
+# (name.mpirun=n.output for an MPI variant, when that file exists).
+
+find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+
+function(ifem_add_prm_test)
+  cmake_parse_arguments(T "" "NAME;NPROC;EXIT;ABS;REL;PRM" "" ${ARGN})
+  if(NOT T_EXIT)
+    set(T_EXIT 0)
+  endif()
+  if(NOT T_ABS)
+    set(T_ABS 1e-10)
+  endif()
+  if(NOT T_REL)
+    set(T_REL 1e-6)
+  endif()
+  if(NOT T_PRM)
+    set(T_PRM ${T_NAME})
+  endif()
+  set(_test ${T_NAME})
+  set(_expected ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.output)
+  if(T_NPROC)
+    set(_test ${T_NAME}.mpirun=${T_NPROC})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.mpirun=${T_NPROC}.output)
+      set(_expected ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.mpirun=${T_NPROC}.output)
+    endif()
+  else()
+    set(T_NPROC 0)
+  endif()
+  add_test(NAME ${_test}
+    COMMAND ${CMAKE_COMMAND}
+      -DIFEM=$<TARGET_FILE:ifem>
+      -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${T_PRM}.prm
+      -DEXPECTED=${_expected}
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_test}
+      -DNPROC=${T_NPROC}
+      -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+      -DEXIT=${T_EXIT}
+      -DABS=${T_ABS}
+      -DREL=${T_REL}
+      -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_test.cmake)
+  if(NOT T_NPROC EQUAL 0)
+    set_tests_properties(${_test} PROPERTIES PROCESSORS ${T_NPROC})
+  endif()
+  set_tests_properties(${_test} PROPERTIES TIMEOUT 600)
+endfunction()
+
+# --- fluid: exact solutions (errors printed to 4 digits; rates to 2) ----------------------
+ifem_add_prm_test(NAME kovasznay_convergence REL 1e-3)
+# --- fluid: DFG 2D-1 on a coarse mesh, serial, 2 ranks, and the iterative solver --------
+ifem_add_prm_test(NAME dfg_2d1_coarse REL 1e-6)
+ifem_add_prm_test(NAME dfg_2d1_coarse NPROC 2 REL 1e-6)
+# --- bad input: one clear message, exit status 1 -----------------------------------------
+ifem_add_prm_test(NAME bad_unknown_entry EXIT 1)
+ifem_add_prm_test(NAME bad_out_of_range EXIT 1)
+ifem_add_prm_test(NAME bad_boundary_id EXIT 1)

@@ -1,0 +1,34 @@
+# Runs one ifem .prm test (see tests/CMakeLists.txt) and compares its output.
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+get_filename_component(_prm_name ${PRM} NAME)
+# run on a copy, so that messages name the file without a machine-dependent path
+configure_file(${PRM} ${WORKDIR}/${_prm_name} COPYONLY)
+
+set(_command ${IFEM} --no-timing ${_prm_name})
+if(NOT NPROC EQUAL 0)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+  set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+  set(_command ${MPIEXEC} -np ${NPROC} ${_command})
+endif()
+
+execute_process(COMMAND ${_command}
+  WORKING_DIRECTORY ${WORKDIR}
+  OUTPUT_FILE ${WORKDIR}/output
+  ERROR_FILE ${WORKDIR}/output
+  RESULT_VARIABLE _status)
+
+file(READ ${WORKDIR}/output _output)
+if(NOT "${_status}" STREQUAL "${EXIT}")
+  message(FATAL_ERROR "ifem exited with status ${_status}, expected ${EXIT}. Output:\n${_output}")
+endif()
+
+execute_process(COMMAND ${NUMDIFF} -a ${ABS} -r ${REL} -s " \t\n=,:;<>[](){}^"
+    ${EXPECTED} ${WORKDIR}/output
+  OUTPUT_VARIABLE _diff
+  RESULT_VARIABLE _diff_status)
+if(NOT _diff_status EQUAL 0)
+  message(FATAL_ERROR "output differs from ${EXPECTED} (numdiff -a ${ABS} -r ${REL}):\n${_diff}")
+endif()
+message(STATUS "output matches ${EXPECTED} (numdiff -a ${ABS} -r ${REL})")
