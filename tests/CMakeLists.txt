@@ -63,3 +63,10 @@ ifem_add_prm_test(NAME dfg_2d1_coarse NPROC 2 REL 1e-6)
 ifem_add_prm_test(NAME bad_unknown_entry EXIT 1)
 ifem_add_prm_test(NAME bad_out_of_range EXIT 1)
 ifem_add_prm_test(NAME bad_boundary_id EXIT 1)
+# --- fluid: temporal order on the Taylor-Green vortex (errors to 4 digits) ----------------
+ifem_add_prm_test(NAME taylor_green_bdf2_imex REL 1e-3)
+ifem_add_prm_test(NAME taylor_green_bdf2_oseen REL 1e-3)
+ifem_add_prm_test(NAME taylor_green_bdf2_newton REL 1e-3)
+ifem_add_prm_test(NAME taylor_green_be_oseen REL 1e-3)
+# --- fluid: the iterative solver reproduces the direct solver's errors ----------------------
+ifem_add_prm_test(NAME taylor_green_fgmres REL 1e-3)

@@ -41,6 +41,11 @@ namespace ifem
                           "Force per unit volume, one expression of x, y, z, t per velocity "
                           "component separated by ';' (e.g. '0; -981'). Empty: no body "
                           "force term is assembled.");
+        prm.declare_entry("Initial velocity",
+                          "",
+                          Patterns::Anything(),
+                          "Velocity at the start time, one expression of x, y, z per "
+                          "component separated by ';'. Empty: at rest.");
         prm.declare_entry("Time scheme",
                           "bdf2",
                           Patterns::Selection("steady|backward euler|bdf2"),
@@ -103,6 +108,7 @@ namespace ifem
                                                                 ViscousForm::laplacian;
         grad_div     = prm.get_double("Grad-div stabilisation");
         body_force   = prm.get("Body force");
+        initial_velocity = prm.get("Initial velocity");
 
         const std::string ts = prm.get("Time scheme");
         time_scheme          = ts == "steady"         ? TimeScheme::steady :

@@ -49,9 +49,13 @@ namespace ifem
           convergence.set_precision(c, 4);
         if (scene.convergence_cycles > 1)
           {
-            convergence.evaluate_convergence_rates("u L2", "cells", ConvergenceTable::reduction_rate_log2, dim);
-            convergence.evaluate_convergence_rates("u H1", "cells", ConvergenceTable::reduction_rate_log2, dim);
-            convergence.evaluate_convergence_rates("p L2", "cells", ConvergenceTable::reduction_rate_log2, dim);
+            // rates per halving of h, or per halving of dt when only dt is refined
+            const std::string  reference = scene.refine_mesh ? "cells" : "steps";
+            const unsigned int exponent  = scene.refine_mesh ? dim : 1;
+            for (const auto *c : {"u L2", "u H1", "p L2"})
+              convergence.evaluate_convergence_rates(c, reference,
+                                                     ConvergenceTable::reduction_rate_log2,
+                                                     exponent);
           }
         pcout << "\nErrors against the exact solution:\n";
         if (pcout.is_active())
@@ -95,11 +99,25 @@ namespace ifem
 
     parallel::distributed::Triangulation<dim> triangulation(mpi_communicator);
     grid.create(triangulation);
-    triangulation.refine_global(cycle);
+    if (scene.refine_mesh)
+      triangulation.refine_global(cycle);
 
     boundary_conditions.set_time(scene.start_time);
     fluid::NavierStokes<dim> fluid(triangulation, fluid_parameters, boundary_conditions, timer);
     fluid.setup(scene.start_time);
+    if (!fluid_parameters.initial_velocity.empty())
+      {
+        IFEM_CHECK_INPUT(Utilities::split_string_list(fluid_parameters.initial_velocity, ';')
+                             .size() == dim,
+                         "Fluid/Initial velocity: expected " + std::to_string(dim) +
+                           " expressions separated by ';'");
+        auto v0 = make_parsed_function<dim>(fluid_parameters.initial_velocity + ";0",
+                                            dim + 1,
+                                            boundary_conditions.constants(),
+                                            "Fluid/Initial velocity");
+        v0->set_time(scene.start_time);
+        fluid.set_initial_velocity(*v0);
+      }
 
     const auto   n_fields = fluid.n_dofs_per_field();
     const bool   steady   = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
@@ -168,7 +186,8 @@ namespace ifem
               << (i + 1 < names.size() ? ", " : "\n");
     };
 
-    double t = scene.start_time;
+    double       t             = scene.start_time;
+    unsigned int n_steps_taken = 0;
     try
       {
         if (steady)
@@ -186,7 +205,8 @@ namespace ifem
           {
             record_functionals(t);
             write_vtu(t);
-            const double       dt      = scene.time_step;
+            const double dt =
+              scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0);
             const unsigned int n_steps = static_cast<unsigned int>(
               std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
             // the fluid starts at the scene's start time
@@ -214,6 +234,7 @@ namespace ifem
                 if (scene.output_interval && (step % scene.output_interval == 0 || step == n_steps))
                   write_vtu(t);
               }
+            n_steps_taken = n_steps;
             pcout << "  final time " << t << "\n";
             print_functionals();
           }
@@ -234,6 +255,11 @@ namespace ifem
         convergence.add_value("cycle", cycle);
         convergence.add_value("cells", triangulation.n_global_active_cells());
         convergence.add_value("dofs", fluid.n_dofs());
+        if (!steady)
+          {
+            convergence.add_value("dt", scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0));
+            convergence.add_value("steps", n_steps_taken);
+          }
         convergence.add_value("u L2", errors[0]);
         convergence.add_value("u H1", errors[1]);
         convergence.add_value("p L2", errors[2]);

@@ -62,6 +62,16 @@ namespace ifem
                         Patterns::Integer(1, 8),
                         "Run the scene this many times, refining the mesh globally once "
                         "more each time, and print the errors with their rates.");
+      prm.declare_entry("Refine mesh each cycle",
+                        "true",
+                        Patterns::Bool(),
+                        "In a convergence study, refine the mesh once more each cycle; false "
+                        "with a halved time step isolates the temporal error.");
+      prm.declare_entry("Halve time step each cycle",
+                        "false",
+                        Patterns::Bool(),
+                        "In a convergence study, also halve the time step each cycle (for "
+                        "the temporal order of a time scheme).");
     }
     prm.leave_subsection();
   }
@@ -96,6 +106,10 @@ namespace ifem
     prm.enter_subsection("Verification");
     exact_solution     = prm.get("Exact solution");
     convergence_cycles = prm.get_integer("Convergence cycles");
+    halve_time_step    = prm.get_bool("Halve time step each cycle");
+    refine_mesh        = prm.get_bool("Refine mesh each cycle");
+    IFEM_CHECK_INPUT(refine_mesh || halve_time_step || convergence_cycles == 1,
+                     "Verification: a convergence study must refine the mesh or the time step");
     prm.leave_subsection();
   }
 } // namespace ifem

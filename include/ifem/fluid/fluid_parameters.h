@@ -60,6 +60,7 @@ namespace ifem
       ViscousForm  viscous_form    = ViscousForm::laplacian;
       double       grad_div        = 0.0;
       std::string  body_force;      ///< per unit volume, one expression per component, ';'
+      std::string  initial_velocity; ///< one expression per component, ';'; empty: rest
       TimeScheme   time_scheme     = TimeScheme::bdf2;
       Convection   convection      = Convection::imex;
 

@@ -35,5 +35,7 @@ namespace ifem
 
     std::string  exact_solution;         ///< dim+1 expressions, empty: none
     unsigned int convergence_cycles = 1; ///< runs on successively refined meshes
+    bool         halve_time_step    = false; ///< and with dt halved each cycle
+    bool         refine_mesh        = true;  ///< and with the mesh refined each cycle
   };
 } // namespace ifem
