@@ -5,6 +5,7 @@
 
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
 
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_gmres.h>
@@ -132,6 +133,8 @@ namespace ifem
       boundary_conditions.check_boundary_ids(mesh_ids);
       pin_pressure = boundary_conditions.velocity_prescribed_everywhere(mesh_ids);
 
+      // the mesh is fixed: compute the mapping's support points (manifold queries) once
+      mapping.initialize(MappingQ<dim>(parameters.mapping_degree), triangulation);
       dof_handler.distribute_dofs(fe);
       std::vector<unsigned int> block_component(dim + 1, 0);
       block_component[dim] = 1;
@@ -290,21 +293,22 @@ namespace ifem
       const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
       const unsigned int n_q           = quadrature.size();
       const FEValuesExtractors::Vector velocities(0);
-      const FEValuesExtractors::Scalar pressure(dim);
 
       FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
       FullMatrix<double>                   cell_preconditioner(dofs_per_cell, dofs_per_cell);
       Vector<double>                       cell_rhs(dofs_per_cell);
       std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
-
-      std::vector<Tensor<1, dim>> u(n_q), hist(n_q), w(n_q);
-      std::vector<Tensor<2, dim>> grad_u(n_q), grad_w(n_q);
-      std::vector<double>         div_u(n_q), p(n_q);
+      std::vector<double> x_local(dofs_per_cell), h_local(dofs_per_cell),
+        w_local(dofs_per_cell);
       std::vector<Vector<double>> force_values(n_q, Vector<double>(dim));
 
-      std::vector<Tensor<1, dim>> phi_u(dofs_per_cell);
-      std::vector<Tensor<2, dim>> grad_phi_u(dofs_per_cell);
-      std::vector<double>         div_phi_u(dofs_per_cell), phi_p(dofs_per_cell);
+      // Every shape function of the Taylor-Hood element is nonzero in one component only:
+      // work with its scalar value and gradient and that component (dim: pressure).
+      std::vector<unsigned int> component(dofs_per_cell);
+      for (unsigned int k = 0; k < dofs_per_cell; ++k)
+        component[k] = fe.system_to_component_index(k).first;
+      std::vector<double>         phi(dofs_per_cell);
+      std::vector<Tensor<1, dim>> grad_phi(dofs_per_cell);
 
       const double rho   = parameters.density;
       const double mu    = parameters.viscosity;
@@ -313,6 +317,9 @@ namespace ifem
       const double a0dt  = form.mass_coefficient;
       const bool   has_traction = !boundary_conditions.traction().empty();
       const double schur_scaling = 1.0 / (mu + gamma);
+      const bool   transient = form.use_history && a0dt != 0;
+      const bool   need_w =
+        form.convection == Convection::oseen || form.convection == Convection::imex;
 
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -324,44 +331,61 @@ namespace ifem
               cell_preconditioner = 0;
             cell_rhs = 0;
 
-            fe_values[velocities].get_function_values(evaluation_point, u);
-            fe_values[velocities].get_function_gradients(evaluation_point, grad_u);
-            fe_values[velocities].get_function_divergences(evaluation_point, div_u);
-            fe_values[pressure].get_function_values(evaluation_point, p);
-            if (form.use_history && a0dt != 0)
-              fe_values[velocities].get_function_values(history, hist);
-            if (form.convection == Convection::oseen || form.convection == Convection::imex)
-              fe_values[velocities].get_function_values(extrapolated, w);
-            if (form.convection == Convection::imex)
-              fe_values[velocities].get_function_gradients(extrapolated, grad_w);
+            cell->get_dof_indices(local_dof_indices);
+            for (unsigned int k = 0; k < dofs_per_cell; ++k)
+              {
+                x_local[k] = evaluation_point(local_dof_indices[k]);
+                if (transient)
+                  h_local[k] = history(local_dof_indices[k]);
+                if (need_w)
+                  w_local[k] = extrapolated(local_dof_indices[k]);
+              }
             if (body_force)
               body_force->vector_value_list(fe_values.get_quadrature_points(), force_values);
 
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const double JxW = fe_values.JxW(q);
+                // the iterate, the history and the convecting velocity at q
+                Tensor<1, dim> u, hist, w;
+                Tensor<2, dim> grad_u, grad_w;
+                double         p = 0;
                 for (unsigned int k = 0; k < dofs_per_cell; ++k)
                   {
-                    phi_u[k]      = fe_values[velocities].value(k, q);
-                    grad_phi_u[k] = fe_values[velocities].gradient(k, q);
-                    div_phi_u[k]  = fe_values[velocities].divergence(k, q);
-                    phi_p[k]      = fe_values[pressure].value(k, q);
+                    phi[k]             = fe_values.shape_value(k, q);
+                    grad_phi[k]        = fe_values.shape_grad(k, q);
+                    const unsigned int c = component[k];
+                    if (c == dim)
+                      {
+                        p += x_local[k] * phi[k];
+                        continue;
+                      }
+                    u[c] += x_local[k] * phi[k];
+                    grad_u[c] += x_local[k] * grad_phi[k];
+                    if (transient)
+                      hist[c] += h_local[k] * phi[k];
+                    if (need_w)
+                      {
+                        w[c] += w_local[k] * phi[k];
+                        grad_w[c] += w_local[k] * grad_phi[k];
+                      }
                   }
+                const double div_u = trace(grad_u);
 
                 // momentum residual: m . phi + T : grad phi + (gamma div u - p) div phi
                 Tensor<1, dim> m;
                 if (a0dt != 0)
-                  m = rho * a0dt * u[q] + (form.use_history ? rho * hist[q] : Tensor<1, dim>());
+                  m = rho * a0dt * u + (transient ? rho * hist : Tensor<1, dim>());
                 switch (form.convection)
                   {
                     case Convection::newton:
-                      m += rho * (grad_u[q] * u[q]);
+                      m += rho * (grad_u * u);
                       break;
                     case Convection::oseen:
-                      m += rho * (grad_u[q] * w[q]);
+                      m += rho * (grad_u * w);
                       break;
                     case Convection::imex:
-                      m += rho * (grad_w[q] * w[q]);
+                      m += rho * (grad_w * w);
                       break;
                     case Convection::none:
                       break;
@@ -370,36 +394,58 @@ namespace ifem
                   for (unsigned int d = 0; d < dim; ++d)
                     m[d] -= force_values[q][d];
                 const Tensor<2, dim> T =
-                  symmetric ? Tensor<2, dim>(mu * (grad_u[q] + transpose(grad_u[q]))) :
-                              Tensor<2, dim>(mu * grad_u[q]);
-                const double pressure_term = gamma * div_u[q] - p[q];
+                  symmetric ? Tensor<2, dim>(mu * (grad_u + transpose(grad_u))) :
+                              Tensor<2, dim>(mu * grad_u);
+                const double pressure_term = gamma * div_u - p;
 
                 for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                  cell_rhs(i) -= (m * phi_u[i] + scalar_product(T, grad_phi_u[i]) +
-                                  pressure_term * div_phi_u[i] - div_u[q] * phi_p[i]) *
-                                 JxW;
+                  {
+                    const unsigned int c = component[i];
+                    cell_rhs(i) -= (c == dim ? -div_u * phi[i] :
+                                               m[c] * phi[i] + T[c] * grad_phi[i] +
+                                                 pressure_term * grad_phi[i][c]) *
+                                   JxW;
+                  }
 
                 if (!assemble_matrix)
                   continue;
                 for (unsigned int j = 0; j < dofs_per_cell; ++j)
                   {
-                    Tensor<1, dim> mj = rho * a0dt * phi_u[j];
+                    const unsigned int cj = component[j];
+                    if (cj == dim) // pressure trial function: -p div(phi_i)
+                      {
+                        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                          if (component[i] < dim)
+                            cell_matrix(i, j) -= phi[j] * grad_phi[i][component[i]] * JxW;
+                          else if (assemble_preconditioner)
+                            cell_preconditioner(i, j) += schur_scaling * phi[i] * phi[j] * JxW;
+                        continue;
+                      }
+                    // velocity trial function e_cj phi_j: the part of the momentum
+                    // operator that is the same for every test component ...
+                    double diagonal = rho * a0dt * phi[j];
                     if (form.convection == Convection::newton)
-                      mj += rho * (grad_phi_u[j] * u[q] + grad_u[q] * phi_u[j]);
+                      diagonal += rho * (u * grad_phi[j]);
                     else if (form.convection == Convection::oseen)
-                      mj += rho * (grad_phi_u[j] * w[q]);
-                    const Tensor<2, dim> Tj =
-                      symmetric ? Tensor<2, dim>(mu * (grad_phi_u[j] + transpose(grad_phi_u[j]))) :
-                                  Tensor<2, dim>(mu * grad_phi_u[j]);
+                      diagonal += rho * (w * grad_phi[j]);
                     for (unsigned int i = 0; i < dofs_per_cell; ++i)
                       {
-                        const double a_ij = mj * phi_u[i] + scalar_product(Tj, grad_phi_u[i]) +
-                                            gamma * div_phi_u[j] * div_phi_u[i];
-                        cell_matrix(i, j) +=
-                          (a_ij - phi_p[j] * div_phi_u[i] - div_phi_u[j] * phi_p[i]) * JxW;
+                        const unsigned int ci = component[i];
+                        if (ci == dim) // continuity: -q div(v)
+                          {
+                            cell_matrix(i, j) -= grad_phi[j][cj] * phi[i] * JxW;
+                            continue;
+                          }
+                        double a_ij = gamma * grad_phi[j][cj] * grad_phi[i][ci];
+                        if (ci == cj)
+                          a_ij += diagonal * phi[i] + mu * (grad_phi[j] * grad_phi[i]);
+                        if (symmetric)
+                          a_ij += mu * grad_phi[j][ci] * grad_phi[i][cj];
+                        if (form.convection == Convection::newton)
+                          a_ij += rho * grad_u[ci][cj] * phi[j] * phi[i];
+                        cell_matrix(i, j) += a_ij * JxW;
                         if (assemble_preconditioner)
-                          cell_preconditioner(i, j) +=
-                            (a_ij + schur_scaling * phi_p[i] * phi_p[j]) * JxW;
+                          cell_preconditioner(i, j) += a_ij * JxW;
                       }
                   }
               }
@@ -421,7 +467,6 @@ namespace ifem
                         }
                     }
 
-            cell->get_dof_indices(local_dof_indices);
             if (assemble_matrix)
               zero_constraints.distribute_local_to_global(
                 cell_matrix, cell_rhs, local_dof_indices, system_matrix, system_rhs);

@@ -13,6 +13,7 @@
 #include <ifem/base/input_error.h>
 #include <ifem/fluid/navier_stokes.h>
 
+#include <algorithm>
 #include <unordered_set>
 
 namespace ifem
@@ -196,27 +197,44 @@ namespace ifem
     double
     NavierStokes<dim>::pressure_at(const Point<dim> &point) const
     {
-      double value = 0, found = 0;
-      try
+      // the mesh is fixed: find the cell holding a point once, then reuse it
+      auto cached = std::find_if(point_cache.begin(), point_cache.end(),
+                                 [&](const auto &entry) { return entry.point == point; });
+      if (cached == point_cache.end())
         {
-          const auto cell_and_point =
-            GridTools::find_active_cell_around_point(mapping, dof_handler, point);
-          if (cell_and_point.first.state() == IteratorState::valid &&
-              cell_and_point.first->is_locally_owned())
+          PointLocation location;
+          location.point = point;
+          try
             {
-              const Quadrature<dim> q(
-                GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
-              FEValues<dim>       fe_values(mapping, fe, q, update_values);
-              std::vector<double> p(1);
-              fe_values.reinit(cell_and_point.first);
-              fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution(), p);
-              value = p[0];
-              found = 1;
+              const auto cell_and_point =
+                GridTools::find_active_cell_around_point(mapping, dof_handler, point);
+              if (cell_and_point.first.state() == IteratorState::valid &&
+                  cell_and_point.first->is_locally_owned())
+                {
+                  location.cell       = cell_and_point.first;
+                  location.unit_point =
+                    GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second);
+                  location.owned = true;
+                }
             }
+          catch (...)
+            {
+              // not on this rank's part of the mesh
+            }
+          point_cache.push_back(location);
+          cached = point_cache.end() - 1;
         }
-      catch (...)
+
+      double value = 0, found = 0;
+      if (cached->owned)
         {
-          // not on this rank's part of the mesh
+          const Quadrature<dim> q(cached->unit_point);
+          FEValues<dim>         fe_values(mapping, fe, q, update_values);
+          std::vector<double>   p(1);
+          fe_values.reinit(cached->cell);
+          fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution(), p);
+          value = p[0];
+          found = 1;
         }
       found = Utilities::MPI::sum(found, mpi_communicator);
       value = Utilities::MPI::sum(value, mpi_communicator);

@@ -212,8 +212,11 @@ namespace ifem
             // the fluid starts at the scene's start time
             for (unsigned int step = 1; step <= n_steps; ++step)
               {
+                // the last step ends at the end time; it keeps dt (and a factorisation)
+                // when it differs from dt by round-off only
+                const double remaining = scene.end_time - fluid.time();
                 const double used_dt =
-                  step == n_steps ? scene.end_time - fluid.time() : dt;
+                  (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
                 const unsigned int its = fluid.advance(used_dt);
                 t                      = fluid.time();
                 record_functionals(t);

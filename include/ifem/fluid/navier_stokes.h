@@ -9,7 +9,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_cache.h>
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -200,7 +200,7 @@ namespace ifem
       MPI_Comm                                   mpi_communicator;
 
       FESystem<dim>   fe;
-      MappingQ<dim>   mapping;
+      MappingQCache<dim> mapping; ///< MappingQ(degree), evaluated once on the fixed mesh
       DoFHandler<dim> dof_handler;
 
       IndexSet                  locally_owned_dofs;
@@ -238,6 +238,16 @@ namespace ifem
       TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
+
+      /** Where pressure_at() found a point (the mesh is fixed, so this is done once). */
+      struct PointLocation
+      {
+        Point<dim>                                    point;
+        typename DoFHandler<dim>::active_cell_iterator cell;
+        Point<dim>                                    unit_point;
+        bool                                          owned = false;
+      };
+      mutable std::vector<PointLocation> point_cache;
     };
   } // namespace fluid
 } // namespace ifem
