@@ -70,3 +70,10 @@ ifem_add_prm_test(NAME taylor_green_bdf2_newton REL 1e-3)
 ifem_add_prm_test(NAME taylor_green_be_oseen REL 1e-3)
 # --- fluid: the iterative solver reproduces the direct solver's errors ----------------------
 ifem_add_prm_test(NAME taylor_green_fgmres REL 1e-3)
+# --- fluid: boundary conditions and body force on exact (polynomial) solutions -----------
+# The errors are round-off: compared with an absolute tolerance of 1e-10 (H1: 1e-8, set by
+# FunctionParser's finite-difference gradients of the exact solution).
+ifem_add_prm_test(NAME poiseuille_traction_symmetry ABS 1e-8)
+ifem_add_prm_test(NAME poiseuille_body_force ABS 1e-8)
+ifem_add_prm_test(NAME couette_3d ABS 1e-8)
+ifem_add_prm_test(NAME bad_mesh_file EXIT 1)

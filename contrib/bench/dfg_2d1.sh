@@ -4,7 +4,7 @@
 # Usage: contrib/bench/dfg_2d1.sh [max level (default 4)] [mpi ranks (default 1)]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-ifem="$here/build/ifem"
+ifem="${IFEM:-$here/build/ifem}"
 max_level="${1:-4}"
 ranks="${2:-1}"
 launch=()

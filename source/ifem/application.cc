@@ -164,17 +164,27 @@ namespace ifem
         SceneParameters scene;
         scene.parse_parameters(prm);
 
-        // write the parameters used next to the output
+        // write the parameters used next to the output (rank 0; all ranks learn the outcome)
+        std::string output_error;
         if (is_root)
           {
-            std::filesystem::create_directories(scene.output_directory);
-            std::ofstream used(scene.output_directory + "/parameters_used.prm");
-            IFEM_CHECK_INPUT(used.good(), "Output/Directory: cannot write into '" +
-                                            scene.output_directory + "'");
-            used << "# Parameters of the run of " << scene_file << " (all entries)\n";
-            prm.print_parameters(used, ParameterHandler::ShortPRM);
+            try
+              {
+                std::filesystem::create_directories(scene.output_directory);
+                std::ofstream used(scene.output_directory + "/parameters_used.prm");
+                if (!used.good())
+                  throw std::runtime_error("cannot write parameters_used.prm");
+                used << "# Parameters of the run of " << scene_file << " (all entries)\n";
+                prm.print_parameters(used, ParameterHandler::ShortPRM);
+              }
+            catch (const std::exception &e)
+              {
+                output_error = "Output/Directory: cannot write into '" +
+                               scene.output_directory + "': " + e.what();
+              }
           }
-        MPI_Barrier(MPI_COMM_WORLD);
+        output_error = Utilities::MPI::broadcast(MPI_COMM_WORLD, output_error, 0);
+        IFEM_CHECK_INPUT(output_error.empty(), output_error);
 
         if (scene.dimension == 2)
           {

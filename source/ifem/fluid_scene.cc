@@ -232,7 +232,7 @@ namespace ifem
                     if (options.print_timing)
                       pcout << "  wall = " << std::fixed << std::setprecision(1) << wall_clock.wall_time() << " s"
                             << std::defaultfloat;
-                    pcout << "\n";
+                    pcout << std::endl; // flushed: long runs are followed with tail -f
                   }
                 if (scene.output_interval && (step % scene.output_interval == 0 || step == n_steps))
                   write_vtu(t);
