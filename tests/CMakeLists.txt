@@ -77,3 +77,5 @@ ifem_add_prm_test(NAME poiseuille_traction_symmetry ABS 1e-8)
 ifem_add_prm_test(NAME poiseuille_body_force ABS 1e-8)
 ifem_add_prm_test(NAME couette_3d ABS 1e-8)
 ifem_add_prm_test(NAME bad_mesh_file EXIT 1)
+# --- a run that goes bad stops with exit status 2 and writes its last good state ----------
+ifem_add_prm_test(NAME unstable_imex_stops EXIT 2)

@@ -578,7 +578,7 @@ namespace ifem
           assemble(this_form, matrix_changes);
           last_residual_norm = system_rhs.l2_norm();
           if (!std::isfinite(last_residual_norm))
-            throw RunAborted("fluid: the residual is not finite at t = " +
+            throw RunAborted("fluid: the residual is not finite in the step after t = " +
                              std::to_string(current_time));
 
           if (this_form.convection == Convection::newton &&
@@ -638,6 +638,7 @@ namespace ifem
       form.use_history      = false;
       const unsigned int its =
         newton(form, form.convection == Convection::newton /*Stokes initial guess*/);
+      check_finite(evaluation_point, current_time);
       present_solution = evaluation_point;
       old_solution     = evaluation_point;
       accept_solution();
@@ -697,6 +698,7 @@ namespace ifem
       form.convection       = parameters.convection;
       form.use_history      = true;
       const unsigned int its = newton(form, false);
+      check_finite(evaluation_point, new_time);
 
       old_solution     = present_solution;
       present_solution = evaluation_point;
@@ -711,15 +713,26 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::accept_solution()
+    NavierStokes<dim>::check_finite(const VectorType &ghosted, const double time) const
     {
       VectorType owned(locally_owned_dofs, mpi_communicator);
-      owned = present_solution;
+      owned = ghosted;
       if (!std::isfinite(owned.l2_norm()))
-        throw RunAborted("fluid: the solution is not finite at t = " +
-                         std::to_string(current_time));
+        throw RunAborted("fluid: the solution is not finite at t = " + std::to_string(time) +
+                         " (too large a time step for the convection scheme? see the CFL "
+                         "number in the progress lines)");
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::accept_solution()
+    {
       if (pin_pressure)
         {
+          VectorType owned(locally_owned_dofs, mpi_communicator);
+          owned = present_solution;
           const double mean = mean_pressure(present_solution);
           for (const auto i : owned_pressure_dofs)
             owned(i) -= mean;

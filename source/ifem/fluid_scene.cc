@@ -244,7 +244,16 @@ namespace ifem
       }
     catch (const RunAborted &)
       {
-        pcout << "  run aborted at t = " << t << "; the last good state is in the output\n";
+        // the fluid still holds the last accepted state: write it, then stop
+        if (last_cycle && scene.output_interval > 0)
+          {
+            write_vtu(fluid.time());
+            pcout << "  run aborted after t = " << fluid.time() << "; the last good state is "
+                  << dir << "/" << scene.output_name << ".pvd, record " << series.size() - 1
+                  << std::endl;
+          }
+        else
+          pcout << "  run aborted after t = " << fluid.time() << std::endl;
         throw;
       }
 

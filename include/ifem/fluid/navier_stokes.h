@@ -187,7 +187,10 @@ namespace ifem
                    const TrilinosWrappers::MPI::Vector &rhs);
       unsigned int
       newton(const StepForm &form, const bool stokes_start);
-      /** Checks the new iterate for NaN/Inf and makes normalised_solution. */
+      /** Throws RunAborted if @p ghosted holds a NaN or Inf (at @p time). */
+      void
+      check_finite(const TrilinosWrappers::MPI::Vector &ghosted, const double time) const;
+      /** Makes normalised_solution from a new present_solution. */
       void
       accept_solution();
       double
