@@ -79,3 +79,7 @@ ifem_add_prm_test(NAME couette_3d ABS 1e-8)
 ifem_add_prm_test(NAME bad_mesh_file EXIT 1)
 # --- a run that goes bad stops with exit status 2 and writes its last good state ----------
 ifem_add_prm_test(NAME unstable_imex_stops EXIT 2)
+ifem_add_prm_test(NAME gmsh_mesh ABS 1e-8)
+ifem_add_prm_test(NAME bad_wrong_type EXIT 1)
+# --- MPI: a transient run on 2 ranks gives the serial numbers -----------------------------
+ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)

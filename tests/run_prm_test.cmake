@@ -2,8 +2,10 @@
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
 get_filename_component(_prm_name ${PRM} NAME)
-# run on a copy, so that messages name the file without a machine-dependent path
-configure_file(${PRM} ${WORKDIR}/${_prm_name} COPYONLY)
+# run on a copy, so that messages name the file without a machine-dependent path;
+# @SOURCE_DIR@ in a test's .prm is the tests folder (for mesh files)
+get_filename_component(SOURCE_DIR ${PRM} DIRECTORY)
+configure_file(${PRM} ${WORKDIR}/${_prm_name} @ONLY)
 
 set(_command ${IFEM} --no-timing ${_prm_name})
 if(NOT NPROC EQUAL 0)
