@@ -28,37 +28,56 @@ namespace ifem
 
       /**
        * Block upper-triangular preconditioner for the saddle-point matrix K = [A B^T; B 0]:
-       * z_p = -S~^{-1} r_p with S~ = -M_p / (mu + gamma), then z_u = A^{-1} (r_u - B^T z_p).
-       * Both inverses are one AMG cycle on the block-diagonal matrix diag(A, M_p/(mu+gamma)),
-       * whose blocks do not couple, so a cycle acts on each block separately.
+       * z_p = S~^{-1} r_p, then z_u = A^{-1} (r_u - B^T z_p), with the Cahouet-Chabard
+       * approximation of the Schur complement S = B A^{-1} B^T for A = rho a0/dt M + mu L:
+       *
+       *   -S~^{-1} = (mu + gamma) M_p^{-1} + (rho a0 / dt) L_p^{-1}
+       *
+       * (the second term only for transient steps; for the steady equations it is the
+       * pressure mass matrix alone). A^{-1} and M_p^{-1} are one AMG cycle on the
+       * block-diagonal diag(A, M_p / (mu + gamma)), whose blocks do not couple; L_p^{-1} is one
+       * AMG cycle on diag(M_u, L_p), L_p the pressure Laplacian with p = 0 where the velocity
+       * is not prescribed.
        */
       class BlockTriangularPreconditioner
       {
       public:
-        BlockTriangularPreconditioner(const TrilinosWrappers::SparseMatrix  &system_matrix,
+        BlockTriangularPreconditioner(const TrilinosWrappers::SparseMatrix    &system_matrix,
                                       const TrilinosWrappers::PreconditionAMG &amg,
+                                      const TrilinosWrappers::PreconditionAMG *laplace_amg,
+                                      const AffineConstraints<double> &laplace_constraints,
+                                      const double                     laplace_coefficient,
                                       const IndexSet &owned_pressure_dofs,
                                       const IndexSet &owned_dofs,
                                       const MPI_Comm  comm)
           : system_matrix(system_matrix)
           , amg(amg)
+          , laplace_amg(laplace_amg)
+          , laplace_constraints(laplace_constraints)
+          , laplace_coefficient(laplace_coefficient)
           , owned_pressure_dofs(owned_pressure_dofs)
           , tmp(owned_dofs, comm)
           , tmp2(owned_dofs, comm)
+          , tmp3(owned_dofs, comm)
         {}
 
         void
         vmult(VectorType &dst, const VectorType &src) const
         {
-          // pressure part
+          // pressure part: z_p = -(mu + gamma) M_p^{-1} r_p - (rho a0/dt) L_p^{-1} r_p
           tmp = 0;
           for (const auto i : owned_pressure_dofs)
             tmp(i) = src(i);
           tmp.compress(VectorOperation::insert);
           amg.vmult(dst, tmp);
+          if (laplace_amg)
+            {
+              laplace_amg->vmult(tmp3, tmp);
+              laplace_constraints.set_zero(tmp3);
+            }
           tmp = 0;
           for (const auto i : owned_pressure_dofs)
-            tmp(i) = -dst(i);
+            tmp(i) = -dst(i) - (laplace_amg ? laplace_coefficient * tmp3(i) : 0.0);
           tmp.compress(VectorOperation::insert);
           // velocity part: r_u - B^T z_p
           system_matrix.vmult(tmp2, tmp);
@@ -73,10 +92,13 @@ namespace ifem
         }
 
       private:
-        const TrilinosWrappers::SparseMatrix  &system_matrix;
+        const TrilinosWrappers::SparseMatrix    &system_matrix;
         const TrilinosWrappers::PreconditionAMG &amg;
-        const IndexSet                        &owned_pressure_dofs;
-        mutable VectorType                     tmp, tmp2;
+        const TrilinosWrappers::PreconditionAMG *laplace_amg;
+        const AffineConstraints<double>         &laplace_constraints;
+        const double                             laplace_coefficient;
+        const IndexSet                          &owned_pressure_dofs;
+        mutable VectorType                       tmp, tmp2, tmp3;
       };
     } // namespace
 
@@ -187,6 +209,7 @@ namespace ifem
                                             mpi_communicator));
           sparsity.compress();
           preconditioner_matrix.reinit(sparsity);
+          pressure_laplace_matrix.reinit(sparsity);
         }
 
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);
@@ -243,6 +266,28 @@ namespace ifem
             c.add_line(pinned);
           c.close();
         }
+
+      // The pressure Laplacian of the Cahouet-Chabard preconditioner: p = 0 on the
+      // boundaries where the velocity is not prescribed (do-nothing, traction).
+      pressure_laplace_constraints.clear();
+      pressure_laplace_constraints.reinit(locally_relevant_dofs);
+      pressure_laplace_constraints.merge(zero_constraints);
+      {
+        std::set<types::boundary_id> natural;
+        for (const auto id : triangulation.get_boundary_ids())
+          natural.insert(id);
+        for (const auto &d : boundary_conditions.dirichlet())
+          if (d.mask.n_selected_components() == dim)
+            for (const auto id : d.ids)
+              natural.erase(id);
+        const FEValuesExtractors::Scalar pressure(dim);
+        for (const auto id : natural)
+          VectorTools::interpolate_boundary_values(mapping, dof_handler, id,
+                                                   Functions::ZeroFunction<dim>(dim + 1),
+                                                   pressure_laplace_constraints,
+                                                   fe.component_mask(pressure));
+      }
+      pressure_laplace_constraints.close();
     }
 
 
@@ -276,6 +321,9 @@ namespace ifem
         system_matrix = 0;
       if (assemble_preconditioner)
         preconditioner_matrix = 0;
+      const bool assemble_pressure_laplace = assemble_preconditioner && form.mass_coefficient != 0;
+      if (assemble_pressure_laplace)
+        pressure_laplace_matrix = 0;
       system_rhs = 0;
 
       const QGauss<dim>     quadrature(parameters.velocity_degree + 1);
@@ -296,6 +344,7 @@ namespace ifem
 
       FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
       FullMatrix<double>                   cell_preconditioner(dofs_per_cell, dofs_per_cell);
+      FullMatrix<double>                   cell_laplace(dofs_per_cell, dofs_per_cell);
       Vector<double>                       cell_rhs(dofs_per_cell);
       std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
       std::vector<double> x_local(dofs_per_cell), h_local(dofs_per_cell),
@@ -329,6 +378,8 @@ namespace ifem
               cell_matrix = 0;
             if (assemble_preconditioner)
               cell_preconditioner = 0;
+            if (assemble_pressure_laplace)
+              cell_laplace = 0;
             cell_rhs = 0;
 
             cell->get_dof_indices(local_dof_indices);
@@ -409,6 +460,13 @@ namespace ifem
 
                 if (!assemble_matrix)
                   continue;
+                if (assemble_pressure_laplace) // diag(M_u, L_p)
+                  for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                    for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                      if (component[i] == component[j])
+                        cell_laplace(i, j) += (component[i] == dim ? grad_phi[i] * grad_phi[j] :
+                                                                     phi[i] * phi[j]) *
+                                              JxW;
                 for (unsigned int j = 0; j < dofs_per_cell; ++j)
                   {
                     const unsigned int cj = component[j];
@@ -476,12 +534,18 @@ namespace ifem
               zero_constraints.distribute_local_to_global(cell_preconditioner,
                                                           local_dof_indices,
                                                           preconditioner_matrix);
+            if (assemble_pressure_laplace)
+              pressure_laplace_constraints.distribute_local_to_global(cell_laplace,
+                                                                      local_dof_indices,
+                                                                      pressure_laplace_matrix);
           }
 
       if (assemble_matrix)
         system_matrix.compress(VectorOperation::add);
       if (assemble_preconditioner)
         preconditioner_matrix.compress(VectorOperation::add);
+      if (assemble_pressure_laplace)
+        pressure_laplace_matrix.compress(VectorOperation::add);
       system_rhs.compress(VectorOperation::add);
     }
 
@@ -514,6 +578,20 @@ namespace ifem
           data.constant_modes = modes;
           amg                 = std::make_unique<TrilinosWrappers::PreconditionAMG>();
           amg->initialize(preconditioner_matrix, data);
+          if (factorised_coefficient_for_laplace != 0)
+            {
+              if (!laplace_amg) // L_p and M_u do not change with the step
+                {
+                  TrilinosWrappers::PreconditionAMG::AdditionalData ldata;
+                  ldata.elliptic              = true;
+                  ldata.higher_order_elements = true;
+                  ldata.constant_modes        = modes;
+                  laplace_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+                  laplace_amg->initialize(pressure_laplace_matrix, ldata);
+                }
+            }
+          else
+            laplace_amg.reset();
         }
     }
 
@@ -535,12 +613,20 @@ namespace ifem
                                 parameters.linear_relative_tolerance * rhs.l2_norm());
           SolverFGMRES<VectorType> solver(control,
                                           SolverFGMRES<VectorType>::AdditionalData(100));
-          BlockTriangularPreconditioner preconditioner(
-            system_matrix, *amg, owned_pressure_dofs, locally_owned_dofs, mpi_communicator);
+          BlockTriangularPreconditioner preconditioner(system_matrix,
+                                                       *amg,
+                                                       laplace_amg.get(),
+                                                       pressure_laplace_constraints,
+                                                       parameters.density *
+                                                         factorised_coefficient_for_laplace,
+                                                       owned_pressure_dofs,
+                                                       locally_owned_dofs,
+                                                       mpi_communicator);
           update = 0;
           try
             {
               solver.solve(system_matrix, update, rhs, preconditioner);
+              last_linear_iterations = control.last_step();
             }
           catch (const SolverControl::NoConvergence &e)
             {
@@ -592,6 +678,7 @@ namespace ifem
 
           if (matrix_changes)
             {
+              factorised_coefficient_for_laplace = this_form.mass_coefficient;
               factorise_or_prepare();
               matrix_is_factorised   = true;
               factorised_coefficient = this_form.mass_coefficient;

@@ -229,6 +229,10 @@ namespace ifem
                           << std::defaultfloat;
                     if (fluid_parameters.convection == fluid::Convection::newton)
                       pcout << "  Newton its = " << its;
+                    // iteration counts differ between library versions: not in test output
+                    if (fluid_parameters.linear_solver == fluid::LinearSolver::fgmres &&
+                        options.print_timing)
+                      pcout << "  FGMRES its = " << fluid.linear_iterations();
                     if (options.print_timing)
                       pcout << "  wall = " << std::fixed << std::setprecision(1) << wall_clock.wall_time() << " s"
                             << std::defaultfloat;

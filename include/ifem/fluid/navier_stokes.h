@@ -102,6 +102,13 @@ namespace ifem
         return last_residual_norm;
       }
 
+      /** FGMRES iterations of the last linear solve (0 with the direct solver). */
+      unsigned int
+      linear_iterations() const
+      {
+        return last_linear_iterations;
+      }
+
       /** max over cells of |v| dt / h, for the last step. */
       double
       cfl_number(const double dt) const;
@@ -215,7 +222,9 @@ namespace ifem
       AffineConstraints<double> current_constraints; ///< hanging nodes, Dirichlet at time t
 
       TrilinosWrappers::SparseMatrix system_matrix;
-      TrilinosWrappers::SparseMatrix preconditioner_matrix;
+      TrilinosWrappers::SparseMatrix preconditioner_matrix;   ///< diag(A, M_p/(mu+gamma))
+      TrilinosWrappers::SparseMatrix pressure_laplace_matrix; ///< diag(M_u, L_p)
+      AffineConstraints<double>      pressure_laplace_constraints;
       TrilinosWrappers::MPI::Vector  system_rhs;
 
       TrilinosWrappers::MPI::Vector present_solution;  ///< ghosted, at current_time
@@ -226,6 +235,9 @@ namespace ifem
 
       std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
       std::unique_ptr<TrilinosWrappers::PreconditionAMG>  amg;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG>  laplace_amg;
+      double factorised_coefficient_for_laplace = 0; ///< a0/dt of the Cahouet-Chabard term
+      unsigned int last_linear_iterations = 0;
       std::unique_ptr<SolverControl>                      direct_control;
 
       double       current_time        = 0;
