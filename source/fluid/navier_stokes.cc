@@ -17,6 +17,7 @@
 #include <ifem/fluid/navier_stokes.h>
 
 #include <cmath>
+#include <unordered_set>
 
 namespace ifem
 {
@@ -308,23 +309,16 @@ namespace ifem
 
 
     template <int dim>
+    template <typename CellFilter, typename CellAction>
     void
-    NavierStokes<dim>::assemble(const StepForm &form, const bool assemble_matrix)
+    NavierStokes<dim>::cell_loop(const StepForm   &form,
+                                 const bool        assemble_matrix,
+                                 const CellFilter &filter,
+                                 const CellAction &action) const
     {
-      TimerOutput::Scope scope(timer,
-                               assemble_matrix ? "fluid: assemble matrix and residual" :
-                                                 "fluid: assemble residual");
-
       const bool assemble_preconditioner =
         assemble_matrix && parameters.linear_solver == LinearSolver::fgmres;
-      if (assemble_matrix)
-        system_matrix = 0;
-      if (assemble_preconditioner)
-        preconditioner_matrix = 0;
       const bool assemble_pressure_laplace = assemble_preconditioner && form.mass_coefficient != 0;
-      if (assemble_pressure_laplace)
-        pressure_laplace_matrix = 0;
-      system_rhs = 0;
 
       const QGauss<dim>     quadrature(parameters.velocity_degree + 1);
       const QGauss<dim - 1> face_quadrature(parameters.velocity_degree + 1);
@@ -371,7 +365,7 @@ namespace ifem
         form.convection == Convection::oseen || form.convection == Convection::imex;
 
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+        if (cell->is_locally_owned() && filter(cell))
           {
             fe_values.reinit(cell);
             if (assemble_matrix)
@@ -525,20 +519,53 @@ namespace ifem
                         }
                     }
 
-            if (assemble_matrix)
-              zero_constraints.distribute_local_to_global(
-                cell_matrix, cell_rhs, local_dof_indices, system_matrix, system_rhs);
-            else
-              zero_constraints.distribute_local_to_global(cell_rhs, local_dof_indices, system_rhs);
-            if (assemble_preconditioner)
-              zero_constraints.distribute_local_to_global(cell_preconditioner,
-                                                          local_dof_indices,
-                                                          preconditioner_matrix);
-            if (assemble_pressure_laplace)
-              pressure_laplace_constraints.distribute_local_to_global(cell_laplace,
-                                                                      local_dof_indices,
-                                                                      pressure_laplace_matrix);
+            action(local_dof_indices, cell_rhs, cell_matrix, cell_preconditioner, cell_laplace);
           }
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble(const StepForm &form, const bool assemble_matrix)
+    {
+      TimerOutput::Scope scope(timer,
+                               assemble_matrix ? "fluid: assemble matrix and residual" :
+                                                 "fluid: assemble residual");
+      const bool assemble_preconditioner =
+        assemble_matrix && parameters.linear_solver == LinearSolver::fgmres;
+      const bool assemble_pressure_laplace = assemble_preconditioner && form.mass_coefficient != 0;
+      if (assemble_matrix)
+        system_matrix = 0;
+      if (assemble_preconditioner)
+        preconditioner_matrix = 0;
+      if (assemble_pressure_laplace)
+        pressure_laplace_matrix = 0;
+      system_rhs = 0;
+
+      cell_loop(
+        form,
+        assemble_matrix,
+        [](const auto &) { return true; },
+        [&](const std::vector<types::global_dof_index> &dofs,
+            const Vector<double>                       &cell_rhs,
+            const FullMatrix<double>                   &cell_matrix,
+            const FullMatrix<double>                   &cell_preconditioner,
+            const FullMatrix<double>                   &cell_laplace) {
+          if (assemble_matrix)
+            zero_constraints.distribute_local_to_global(
+              cell_matrix, cell_rhs, dofs, system_matrix, system_rhs);
+          else
+            zero_constraints.distribute_local_to_global(cell_rhs, dofs, system_rhs);
+          if (assemble_preconditioner)
+            zero_constraints.distribute_local_to_global(cell_preconditioner,
+                                                        dofs,
+                                                        preconditioner_matrix);
+          if (assemble_pressure_laplace)
+            pressure_laplace_constraints.distribute_local_to_global(cell_laplace,
+                                                                    dofs,
+                                                                    pressure_laplace_matrix);
+        });
 
       if (assemble_matrix)
         system_matrix.compress(VectorOperation::add);
@@ -547,6 +574,70 @@ namespace ifem
       if (assemble_pressure_laplace)
         pressure_laplace_matrix.compress(VectorOperation::add);
       system_rhs.compress(VectorOperation::add);
+    }
+
+
+
+    /*
+     * The force on a boundary from the residual of the discrete momentum equation
+     * (Babuska-Miller / "volume" form): with w the finite element function that is e_c on the
+     * velocity DoFs of the boundary and 0 elsewhere, F_c = -R(v, p; w), R the residual the
+     * time step solved (same cell loop), evaluated at the accepted solution. This is the
+     * force of the fluid on the body for the discrete solution; it converges like the
+     * energy error squared, faster than the surface integral of sigma n.
+     */
+    template <int dim>
+    Tensor<1, dim>
+    NavierStokes<dim>::boundary_force(const types::boundary_id id) const
+    {
+      // velocity DoFs (per component) on faces of boundary id, on all cells this rank sees
+      std::array<std::unordered_set<types::global_dof_index>, dim> on_boundary;
+      std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+              {
+                cell->face(f)->get_dof_indices(face_dofs);
+                for (unsigned int i = 0; i < face_dofs.size(); ++i)
+                  {
+                    const unsigned int c = fe.face_system_to_component_index(i).first;
+                    if (c < dim)
+                      on_boundary[c].insert(face_dofs[i]);
+                  }
+              }
+
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      const auto touches_boundary = [&](const auto &cell) {
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          {
+            const unsigned int c = fe.system_to_component_index(i).first;
+            if (c < dim && on_boundary[c].count(dofs[i]) > 0)
+              return true;
+          }
+        return false;
+      };
+
+      Tensor<1, dim> force;
+      cell_loop(last_form,
+                false,
+                touches_boundary,
+                [&](const std::vector<types::global_dof_index> &cell_dofs,
+                    const Vector<double>                       &cell_rhs, // = -R
+                    const FullMatrix<double> &,
+                    const FullMatrix<double> &,
+                    const FullMatrix<double> &) {
+                  for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+                    {
+                      const unsigned int c = fe.system_to_component_index(i).first;
+                      if (c < dim && on_boundary[c].count(cell_dofs[i]) > 0)
+                        force[c] += cell_rhs(i);
+                    }
+                });
+      for (unsigned int d = 0; d < dim; ++d)
+        force[d] = Utilities::MPI::sum(force[d], mpi_communicator);
+      return force;
     }
 
 

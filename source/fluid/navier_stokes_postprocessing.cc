@@ -1,4 +1,4 @@
-// What NavierStokes computes from a solution: forces on boundaries, point pressures, errors
+// What NavierStokes computes from a solution: point pressures, errors
 // against an exact solution, and its fields for output. Kept apart from the assembly and
 // solvers (navier_stokes.cc), which they do not touch.
 
@@ -67,129 +67,6 @@ namespace ifem
         }
       };
     } // namespace
-
-
-
-    /*
-     * The force on a boundary from the residual of the discrete momentum equation
-     * (Babuska-Miller / "volume" form): with w the finite element function that is e_c on the
-     * DoFs of the boundary and 0 elsewhere,
-     *
-     *   F_c = -R_u(v, p; w),   R_u = int rho (dv/dt + conv) . w + T(v) : grad w
-     *                                    + (gamma div v - p) div w - f . w,
-     *
-     * which is the force of the fluid on the body for the discrete solution; it converges at
-     * the rate of the energy error squared, faster than the surface integral of sigma n.
-     */
-    template <int dim>
-    Tensor<1, dim>
-    NavierStokes<dim>::boundary_force(const types::boundary_id id) const
-    {
-      // DoFs (per velocity component) on faces of boundary id, on all cells this rank sees
-      std::array<std::unordered_set<types::global_dof_index>, dim> on_boundary;
-      std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial())
-          for (const auto f : cell->face_indices())
-            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
-              {
-                cell->face(f)->get_dof_indices(face_dofs);
-                for (unsigned int i = 0; i < face_dofs.size(); ++i)
-                  {
-                    const unsigned int c = fe.face_system_to_component_index(i).first;
-                    if (c < dim)
-                      on_boundary[c].insert(face_dofs[i]);
-                  }
-              }
-
-      const QGauss<dim> quadrature(parameters.velocity_degree + 1);
-      UpdateFlags       flags = update_values | update_gradients | update_JxW_values;
-      if (body_force)
-        flags |= update_quadrature_points;
-      FEValues<dim> fe_values(mapping, fe, quadrature, flags);
-
-      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
-      const unsigned int n_q           = quadrature.size();
-      const FEValuesExtractors::Vector velocities(0);
-      const FEValuesExtractors::Scalar pressure(dim);
-      std::vector<types::global_dof_index> dofs(dofs_per_cell);
-
-      std::vector<Tensor<1, dim>> u(n_q), hist(n_q), w(n_q);
-      std::vector<Tensor<2, dim>> grad_u(n_q), grad_w(n_q);
-      std::vector<double>         div_u(n_q), p(n_q);
-      std::vector<Vector<double>> force_values(n_q, Vector<double>(dim));
-
-      const StepForm &form      = last_form;
-      const double    rho       = parameters.density;
-      const double    mu        = parameters.viscosity;
-      const double    gamma     = parameters.grad_div;
-      const bool      symmetric = parameters.viscous_form == ViscousForm::symmetric;
-
-      Tensor<1, dim> force;
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_indices(dofs);
-            bool touches = false;
-            for (unsigned int i = 0; i < dofs_per_cell && !touches; ++i)
-              {
-                const unsigned int c = fe.system_to_component_index(i).first;
-                touches = c < dim && on_boundary[c].count(dofs[i]) > 0;
-              }
-            if (!touches)
-              continue;
-
-            fe_values.reinit(cell);
-            fe_values[velocities].get_function_values(present_solution, u);
-            fe_values[velocities].get_function_gradients(present_solution, grad_u);
-            fe_values[velocities].get_function_divergences(present_solution, div_u);
-            fe_values[pressure].get_function_values(present_solution, p);
-            const bool transient = form.use_history && form.mass_coefficient != 0;
-            if (transient)
-              fe_values[velocities].get_function_values(history, hist);
-            if (form.convection == Convection::oseen || form.convection == Convection::imex)
-              fe_values[velocities].get_function_values(extrapolated, w);
-            if (form.convection == Convection::imex)
-              fe_values[velocities].get_function_gradients(extrapolated, grad_w);
-            if (body_force)
-              body_force->vector_value_list(fe_values.get_quadrature_points(), force_values);
-
-            for (unsigned int q = 0; q < n_q; ++q)
-              {
-                Tensor<1, dim> m;
-                if (transient)
-                  m = rho * (form.mass_coefficient * u[q] + hist[q]);
-                if (form.convection == Convection::newton)
-                  m += rho * (grad_u[q] * u[q]);
-                else if (form.convection == Convection::oseen)
-                  m += rho * (grad_u[q] * w[q]);
-                else if (form.convection == Convection::imex)
-                  m += rho * (grad_w[q] * w[q]);
-                if (body_force)
-                  for (unsigned int d = 0; d < dim; ++d)
-                    m[d] -= force_values[q][d];
-                const Tensor<2, dim> T =
-                  symmetric ? Tensor<2, dim>(mu * (grad_u[q] + transpose(grad_u[q]))) :
-                              Tensor<2, dim>(mu * grad_u[q]);
-                const double pressure_term = gamma * div_u[q] - p[q];
-
-                for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                  {
-                    const unsigned int c = fe.system_to_component_index(i).first;
-                    if (c >= dim || on_boundary[c].count(dofs[i]) == 0)
-                      continue;
-                    // w_i = e_c N_i
-                    force[c] -= (m * fe_values[velocities].value(i, q) +
-                                 scalar_product(T, fe_values[velocities].gradient(i, q)) +
-                                 pressure_term * fe_values[velocities].divergence(i, q)) *
-                                fe_values.JxW(q);
-                  }
-              }
-          }
-      for (unsigned int d = 0; d < dim; ++d)
-        force[d] = Utilities::MPI::sum(force[d], mpi_communicator);
-      return force;
-    }
 
 
 
@@ -333,7 +210,6 @@ namespace ifem
 
 
 #define IFEM_INSTANTIATE(dim)                                                               \
-  template Tensor<1, dim> NavierStokes<dim>::boundary_force(const types::boundary_id) const; \
   template double         NavierStokes<dim>::pressure_at(const Point<dim> &) const;          \
   template std::array<double, 3> NavierStokes<dim>::errors_against(const Function<dim> &)    \
     const;                                                                                   \

@@ -185,6 +185,19 @@ namespace ifem
 
       void
       make_constraints();
+      /**
+       * The one cell loop of the discrete equations: for each locally owned cell with
+       * filter(cell), the cell residual (as -R) and, if @p assemble_matrix, the Jacobian
+       * (and the preconditioner matrices of the FGMRES path), handed to action(dofs, -R, J,
+       * P, L). assemble() and boundary_force() differ only in the filter and the action.
+       */
+      template <typename CellFilter, typename CellAction>
+      void
+      cell_loop(const StepForm   &form,
+                const bool        assemble_matrix,
+                const CellFilter &filter,
+                const CellAction &action) const;
+      /** The system matrix (if asked) and the right-hand side -R of Newton's method. */
       void
       assemble(const StepForm &form, const bool assemble_matrix);
       void
