@@ -60,7 +60,12 @@ namespace ifem
         prm.declare_entry("Nonlinear tolerance",
                           "1e-10",
                           Patterns::Double(0, 1),
-                          "Newton stops when the l2 norm of the residual is below this.");
+                          "Newton stops when the l2 norm of the residual is below this ...");
+        prm.declare_entry("Nonlinear relative tolerance",
+                          "1e-12",
+                          Patterns::Double(0, 1),
+                          "... or below this times the residual of its first Newton step "
+                          "(for problems whose forces are far from 1).");
         prm.declare_entry("Max nonlinear iterations",
                           "20",
                           Patterns::Integer(1, 1000),
@@ -123,6 +128,7 @@ namespace ifem
           convection = Convection::newton; // the steady equations are solved by Newton
 
         nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+        nonlinear_relative_tolerance = prm.get_double("Nonlinear relative tolerance");
         max_nonlinear_iterations = prm.get_integer("Max nonlinear iterations");
         linear_solver = prm.get("Linear solver") == "fgmres" ? LinearSolver::fgmres :
                                                                LinearSolver::direct;

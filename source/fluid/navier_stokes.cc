@@ -738,6 +738,7 @@ namespace ifem
       VectorType update(locally_owned_dofs, mpi_communicator);
       VectorType iterate(locally_owned_dofs, mpi_communicator);
       const bool nonlinear = form.convection == Convection::newton;
+      double     first_newton_residual = -1;
 
       for (unsigned int it = 0; it <= parameters.max_nonlinear_iterations; ++it)
         {
@@ -758,8 +759,12 @@ namespace ifem
             throw RunAborted("fluid: the residual is not finite in the step after t = " +
                              std::to_string(current_time));
 
+          if (this_form.convection == Convection::newton && first_newton_residual < 0)
+            first_newton_residual = last_residual_norm;
           if (this_form.convection == Convection::newton &&
-              last_residual_norm < parameters.nonlinear_tolerance)
+              (last_residual_norm < parameters.nonlinear_tolerance ||
+               last_residual_norm <
+                 parameters.nonlinear_relative_tolerance * first_newton_residual))
             {
               last_form = form;
               return it;

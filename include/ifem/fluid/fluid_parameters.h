@@ -65,6 +65,7 @@ namespace ifem
       Convection   convection      = Convection::imex;
 
       double       nonlinear_tolerance     = 1e-10;
+      double       nonlinear_relative_tolerance = 1e-12;
       unsigned int max_nonlinear_iterations = 20;
 
       LinearSolver linear_solver            = LinearSolver::direct;
