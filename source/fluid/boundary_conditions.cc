@@ -4,6 +4,7 @@
 #include <ifem/base/input_error.h>
 #include <ifem/fluid/boundary_conditions.h>
 
+#include <cctype>
 #include <sstream>
 
 namespace ifem
@@ -12,6 +13,22 @@ namespace ifem
   {
     namespace
     {
+      /** True if the variable t occurs in @p expression as a name of its own. */
+      bool
+      names_time(const std::string &expression)
+      {
+        const auto is_name_char = [](const char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        };
+        for (std::size_t i = 0; i < expression.size(); ++i)
+          if (expression[i] == 't' && (i == 0 || !is_name_char(expression[i - 1])) &&
+              (i + 1 == expression.size() || !is_name_char(expression[i + 1])))
+            return true;
+        return false;
+      }
+
+
+
       std::vector<types::boundary_id>
       parse_ids(const std::string &text, const std::string &entry)
       {
@@ -141,7 +158,7 @@ namespace ifem
             full += (c ? ";" : "") + (d.mask[c] ? expressions[next++] : std::string("0"));
           d.function = make_parsed_function<dim>(full, dim + 1, function_constants,
                                                  dirichlet_entry);
-          d.time_dependent = fields[2].find('t') != std::string::npos;
+          d.time_dependent = names_time(fields[2]);
           for (const auto id : d.ids)
             {
               IFEM_CHECK_INPUT(seen.insert(id).second,

@@ -214,6 +214,8 @@ namespace ifem
         }
 
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);
+      for (auto &w : work)
+        w.reinit(locally_owned_dofs, mpi_communicator);
       for (auto *v : {&present_solution,
                       &old_solution,
                       &history,
@@ -735,8 +737,8 @@ namespace ifem
     unsigned int
     NavierStokes<dim>::newton(const StepForm &form, const bool stokes_start)
     {
-      VectorType update(locally_owned_dofs, mpi_communicator);
-      VectorType iterate(locally_owned_dofs, mpi_communicator);
+      VectorType &update  = work[0];
+      VectorType &iterate = work[1];
       const bool nonlinear = form.convection == Convection::newton;
       double     first_newton_residual = -1;
 
@@ -858,17 +860,17 @@ namespace ifem
           e2                 = -omega;
         }
 
-      VectorType owned(locally_owned_dofs, mpi_communicator);
-      VectorType owned_old(locally_owned_dofs, mpi_communicator);
-      owned     = present_solution;
-      owned_old = old_solution;
-      {
-        VectorType h(owned);
-        h *= a1 / dt;
-        if (a2 != 0)
-          h.add(a2 / dt, owned_old);
-        history = h;
-      }
+      // history = (a1 v^n + a2 v^n-1) / dt, extrapolated = e1 v^n + e2 v^n-1
+      VectorType &owned     = work[0];
+      VectorType &owned_old = work[1];
+      VectorType &h         = work[2];
+      owned                 = present_solution;
+      owned_old             = old_solution;
+      h                     = owned;
+      h *= a1 / dt;
+      if (a2 != 0)
+        h.add(a2 / dt, owned_old);
+      history = h;
       owned *= e1;
       if (e2 != 0)
         owned.add(e2, owned_old);
@@ -898,8 +900,8 @@ namespace ifem
     void
     NavierStokes<dim>::check_finite(const VectorType &ghosted, const double time) const
     {
-      VectorType owned(locally_owned_dofs, mpi_communicator);
-      owned = ghosted;
+      VectorType &owned = work[0];
+      owned             = ghosted;
       if (!std::isfinite(owned.l2_norm()))
         throw RunAborted("fluid: the solution is not finite at t = " + std::to_string(time) +
                          " (too large a time step for the convection scheme? see the CFL "
@@ -914,8 +916,8 @@ namespace ifem
     {
       if (pin_pressure)
         {
-          VectorType owned(locally_owned_dofs, mpi_communicator);
-          owned = present_solution;
+          VectorType &owned = work[0];
+          owned             = present_solution;
           const double mean = mean_pressure(present_solution);
           for (const auto i : owned_pressure_dofs)
             owned(i) -= mean;

@@ -245,6 +245,8 @@ namespace ifem
       TrilinosWrappers::MPI::Vector history;           ///< ghosted: (a1 v^n + a2 v^n-1)/dt
       TrilinosWrappers::MPI::Vector extrapolated;      ///< ghosted: the convecting velocity
       TrilinosWrappers::MPI::Vector evaluation_point;  ///< ghosted: current Newton iterate
+      /** Owned work vectors of the time step (allocated once in setup()). */
+      mutable std::array<TrilinosWrappers::MPI::Vector, 3> work;
 
       std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
       std::unique_ptr<TrilinosWrappers::PreconditionAMG>  amg;
