@@ -40,5 +40,18 @@ add_executable(ifem ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 target_link_libraries(ifem ifem_lib)
 deal_ii_setup_target(ifem)
 
+# The same library and application against deal.II's debug library (assertions on), for
+# the fast tests; built only when asked (contrib/setup.sh --tests).
+option(IFEM_DEBUG_TESTS "Also build ifem_debug and run the fast tests with it" OFF)
+if(IFEM_DEBUG_TESTS)
+  add_library(ifem_lib_debug SHARED ${IFEM_SOURCES})
+  set_target_properties(ifem_lib_debug PROPERTIES OUTPUT_NAME ifem.g)
+  target_include_directories(ifem_lib_debug PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  deal_ii_setup_target(ifem_lib_debug DEBUG)
+  add_executable(ifem_debug ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+  target_link_libraries(ifem_debug ifem_lib_debug)
+  deal_ii_setup_target(ifem_debug DEBUG)
+endif()
+
 enable_testing()
 add_subdirectory(tests)

@@ -2,17 +2,19 @@
 # program) and compares what it prints with a checked-in `.output` file through numdiff,
 # with the tolerances stated in the test's registration below.
 #
-#   ifem_add_prm_test(NAME name [NPROC n] [EXIT code] [ABS a] [REL r])
+#   ifem_add_prm_test(NAME name [NPROC n] [EXIT code] [ABS a] [REL r] [DEBUG])
 #
 # runs `ifem --no-timing name.prm` in a fresh directory (with mpirun -np n when NPROC is
 # given), checks the exit status (default 0) and compares stdout+stderr with name.output
-# (name.mpirun=n.output for an MPI variant, when that file exists).
+# (name.mpirun=n.output for an MPI variant, when that file exists). With DEBUG, and when the
+# build has IFEM_DEBUG_TESTS=ON, the same test runs a second time as name.debug with
+# ifem_debug (deal.II's assertions on) against the same .output.
 
 find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
 
 function(ifem_add_prm_test)
-  cmake_parse_arguments(T "" "NAME;NPROC;EXIT;ABS;REL;PRM" "" ${ARGN})
+  cmake_parse_arguments(T "DEBUG" "NAME;NPROC;EXIT;ABS;REL;PRM" "" ${ARGN})
   if(NOT T_EXIT)
     set(T_EXIT 0)
   endif()
@@ -35,51 +37,61 @@ function(ifem_add_prm_test)
   else()
     set(T_NPROC 0)
   endif()
-  add_test(NAME ${_test}
-    COMMAND ${CMAKE_COMMAND}
-      -DIFEM=$<TARGET_FILE:ifem>
-      -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${T_PRM}.prm
-      -DEXPECTED=${_expected}
-      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_test}
-      -DNPROC=${T_NPROC}
-      -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-      -DEXIT=${T_EXIT}
-      -DABS=${T_ABS}
-      -DREL=${T_REL}
-      -DNUMDIFF=${NUMDIFF_EXECUTABLE}
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_test.cmake)
-  if(NOT T_NPROC EQUAL 0)
-    set_tests_properties(${_test} PROPERTIES PROCESSORS ${T_NPROC})
+  set(_variants ifem)
+  if(T_DEBUG AND IFEM_DEBUG_TESTS)
+    list(APPEND _variants ifem_debug)
   endif()
-  set_tests_properties(${_test} PROPERTIES TIMEOUT 600)
+  foreach(_exe ${_variants})
+    set(_name ${_test})
+    if(_exe STREQUAL "ifem_debug")
+      set(_name ${_test}.debug)
+    endif()
+    add_test(NAME ${_name}
+      COMMAND ${CMAKE_COMMAND}
+        -DIFEM=$<TARGET_FILE:${_exe}>
+        -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${T_PRM}.prm
+        -DEXPECTED=${_expected}
+        -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+        -DNPROC=${T_NPROC}
+        -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+        -DEXIT=${T_EXIT}
+        -DABS=${T_ABS}
+        -DREL=${T_REL}
+        -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_test.cmake)
+    if(NOT T_NPROC EQUAL 0)
+      set_tests_properties(${_name} PROPERTIES PROCESSORS ${T_NPROC})
+    endif()
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 600)
+  endforeach()
 endfunction()
 
 # --- fluid: exact solutions (errors printed to 4 digits; rates to 2) ----------------------
-ifem_add_prm_test(NAME kovasznay_convergence REL 1e-3)
+ifem_add_prm_test(NAME kovasznay_convergence REL 1e-3 DEBUG)
 # --- fluid: DFG 2D-1 on a coarse mesh, serial, 2 ranks, and the iterative solver --------
-ifem_add_prm_test(NAME dfg_2d1_coarse REL 1e-6)
-ifem_add_prm_test(NAME dfg_2d1_coarse NPROC 2 REL 1e-6)
+ifem_add_prm_test(NAME dfg_2d1_coarse REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME dfg_2d1_coarse NPROC 2 REL 1e-6 DEBUG)
 # --- bad input: one clear message, exit status 1 -----------------------------------------
-ifem_add_prm_test(NAME bad_unknown_entry EXIT 1)
-ifem_add_prm_test(NAME bad_out_of_range EXIT 1)
-ifem_add_prm_test(NAME bad_boundary_id EXIT 1)
+ifem_add_prm_test(NAME bad_unknown_entry EXIT 1 DEBUG)
+ifem_add_prm_test(NAME bad_out_of_range EXIT 1 DEBUG)
+ifem_add_prm_test(NAME bad_boundary_id EXIT 1 DEBUG)
 # --- fluid: temporal order on the Taylor-Green vortex (errors to 4 digits) ----------------
 ifem_add_prm_test(NAME taylor_green_bdf2_imex REL 1e-3)
 ifem_add_prm_test(NAME taylor_green_bdf2_oseen REL 1e-3)
 ifem_add_prm_test(NAME taylor_green_bdf2_newton REL 1e-3)
 ifem_add_prm_test(NAME taylor_green_be_oseen REL 1e-3)
 # --- fluid: the iterative solver reproduces the direct solver's errors ----------------------
-ifem_add_prm_test(NAME taylor_green_fgmres REL 1e-3)
+ifem_add_prm_test(NAME taylor_green_fgmres REL 1e-3 DEBUG)
 # --- fluid: boundary conditions and body force on exact (polynomial) solutions -----------
 # The errors are round-off: compared with an absolute tolerance of 1e-10 (H1: 1e-8, set by
 # FunctionParser's finite-difference gradients of the exact solution).
-ifem_add_prm_test(NAME poiseuille_traction_symmetry ABS 1e-8)
-ifem_add_prm_test(NAME poiseuille_body_force ABS 1e-8)
-ifem_add_prm_test(NAME couette_3d ABS 1e-8)
-ifem_add_prm_test(NAME bad_mesh_file EXIT 1)
+ifem_add_prm_test(NAME poiseuille_traction_symmetry ABS 1e-8 DEBUG)
+ifem_add_prm_test(NAME poiseuille_body_force ABS 1e-8 DEBUG)
+ifem_add_prm_test(NAME couette_3d ABS 1e-8 DEBUG)
+ifem_add_prm_test(NAME bad_mesh_file EXIT 1 DEBUG)
 # --- a run that goes bad stops with exit status 2 and writes its last good state ----------
-ifem_add_prm_test(NAME unstable_imex_stops EXIT 2)
-ifem_add_prm_test(NAME gmsh_mesh ABS 1e-8)
-ifem_add_prm_test(NAME bad_wrong_type EXIT 1)
+ifem_add_prm_test(NAME unstable_imex_stops EXIT 2 DEBUG)
+ifem_add_prm_test(NAME gmsh_mesh ABS 1e-8 DEBUG)
+ifem_add_prm_test(NAME bad_wrong_type EXIT 1 DEBUG)
 # --- MPI: a transient run on 2 ranks gives the serial numbers -----------------------------
 ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)

@@ -921,7 +921,7 @@ namespace ifem
           const double mean = mean_pressure(present_solution);
           for (const auto i : owned_pressure_dofs)
             owned(i) -= mean;
-          owned.compress(VectorOperation::insert);
+          owned.compress(VectorOperation::add);
           normalised_solution = owned;
         }
     }

@@ -172,7 +172,7 @@ namespace ifem
       shifted = solution();
       for (const auto i : owned_pressure_dofs)
         shifted(i) += exact_mean;
-      shifted.compress(VectorOperation::insert);
+      shifted.compress(VectorOperation::add);
       TrilinosWrappers::MPI::Vector shifted_ghosted(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
       shifted_ghosted = shifted;
       VectorTools::integrate_difference(mapping, dof_handler, shifted_ghosted, exact_solution,
