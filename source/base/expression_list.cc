@@ -22,10 +22,9 @@ namespace ifem
       std::string              current;
       for (std::size_t i = 0; i < text.size(); ++i)
         {
-          const bool is_bar = text[i] == '|';
-          const bool double_bar =
-            is_bar && ((i + 1 < text.size() && text[i + 1] == '|') ||
-                       (i > 0 && text[i - 1] == '|'));
+          const bool is_bar     = text[i] == '|';
+          const bool double_bar = is_bar && ((i + 1 < text.size() && text[i + 1] == '|') ||
+                                             (i > 0 && text[i - 1] == '|'));
           if (is_bar && !double_bar)
             {
               items.push_back(trim(current));

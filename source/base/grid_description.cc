@@ -57,8 +57,7 @@ namespace ifem
     if (!mesh_file.empty())
       {
         std::ifstream in(mesh_file);
-        IFEM_CHECK_INPUT(in.good(),
-                         section + "/Mesh file: cannot open '" + mesh_file + "'");
+        IFEM_CHECK_INPUT(in.good(), section + "/Mesh file: cannot open '" + mesh_file + "'");
         GridIn<dim> grid_in(tria);
         try
           {
@@ -66,9 +65,8 @@ namespace ifem
           }
         catch (const std::exception &e)
           {
-            throw InputError(section + "/Mesh file: cannot read '" + mesh_file +
-                             "' as a " + std::to_string(dim) +
-                             "d gmsh mesh: " + e.what());
+            throw InputError(section + "/Mesh file: cannot read '" + mesh_file + "' as a " +
+                             std::to_string(dim) + "d gmsh mesh: " + e.what());
           }
       }
     else
@@ -99,6 +97,8 @@ namespace ifem
 
 
 
-  template void GridDescription::create(Triangulation<2> &) const;
-  template void GridDescription::create(Triangulation<3> &) const;
+  template void
+  GridDescription::create(Triangulation<2> &) const;
+  template void
+  GridDescription::create(Triangulation<3> &) const;
 } // namespace ifem

@@ -25,12 +25,11 @@ namespace ifem
                        const std::map<std::string, double> &constants,
                        const std::string                   &entry)
   {
-    const std::vector<std::string> parts =
-      Utilities::split_string_list(expressions, ';');
+    const std::vector<std::string> parts = Utilities::split_string_list(expressions, ';');
     IFEM_CHECK_INPUT(parts.size() == n_components,
                      entry + ": expected " + std::to_string(n_components) +
-                       " expression(s) separated by ';', got " +
-                       std::to_string(parts.size()) + " in '" + expressions + "'");
+                       " expression(s) separated by ';', got " + std::to_string(parts.size()) +
+                       " in '" + expressions + "'");
     for (const auto &p : parts)
       IFEM_CHECK_INPUT(!p.empty(), entry + ": an empty expression in '" + expressions + "'");
 
@@ -50,8 +49,7 @@ namespace ifem
         std::ostringstream info;
         e.print_info(info);
         throw InputError(entry + ": cannot parse '" + expressions + "' as functions of (" +
-                         space_time_variables<dim>() + "): " +
-                         Utilities::trim(info.str()));
+                         space_time_variables<dim>() + "): " + Utilities::trim(info.str()));
       }
     catch (const std::exception &e)
       {
@@ -62,8 +60,10 @@ namespace ifem
 
 
 
-  template std::string space_time_variables<2>();
-  template std::string space_time_variables<3>();
+  template std::string
+  space_time_variables<2>();
+  template std::string
+  space_time_variables<3>();
   template std::unique_ptr<FunctionParser<2>>
   make_parsed_function<2>(const std::string &,
                           const unsigned int,

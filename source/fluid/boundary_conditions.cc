@@ -44,7 +44,8 @@ namespace ifem
                   id = -1;
               }
             catch (...)
-              {}
+              {
+              }
             IFEM_CHECK_INPUT(id >= 0 && id < 255,
                              entry + ": '" + item + "' is not a boundary id (0-254)");
             ids.push_back(static_cast<types::boundary_id>(id));
@@ -77,9 +78,8 @@ namespace ifem
                   known       = true;
                 }
             IFEM_CHECK_INPUT(known,
-                             entry + ": unknown velocity component '" + item +
-                               "' (use u, v" + (dim == 3 ? ", w" : "") +
-                               " or velocity)");
+                             entry + ": unknown velocity component '" + item + "' (use u, v" +
+                               (dim == 3 ? ", w" : "") + " or velocity)");
           }
         return ComponentMask(selected);
       }
@@ -138,8 +138,9 @@ namespace ifem
         {
           const auto fields = split_fields(condition, 3);
           IFEM_CHECK_INPUT(fields.size() == 3,
-                           dirichlet_entry + ": expected 'ids : components : "
-                                             "expressions' in '" +
+                           dirichlet_entry +
+                             ": expected 'ids : components : "
+                             "expressions' in '" +
                              condition + "'");
           Dirichlet d;
           d.ids  = parse_ids(fields[0], dirichlet_entry);
@@ -149,15 +150,14 @@ namespace ifem
           IFEM_CHECK_INPUT(expressions.size() == d.mask.n_selected_components(),
                            dirichlet_entry + ": " +
                              std::to_string(d.mask.n_selected_components()) +
-                             " component(s) named but " +
-                             std::to_string(expressions.size()) +
+                             " component(s) named but " + std::to_string(expressions.size()) +
                              " expression(s) given in '" + condition + "'");
           std::string  full;
           unsigned int next = 0;
           for (unsigned int c = 0; c < dim + 1; ++c)
             full += (c ? ";" : "") + (d.mask[c] ? expressions[next++] : std::string("0"));
-          d.function = make_parsed_function<dim>(full, dim + 1, function_constants,
-                                                 dirichlet_entry);
+          d.function =
+            make_parsed_function<dim>(full, dim + 1, function_constants, dirichlet_entry);
           d.time_dependent = names_time(fields[2]);
           for (const auto id : d.ids)
             {
@@ -172,12 +172,12 @@ namespace ifem
         {
           const auto fields = split_fields(condition, 2);
           IFEM_CHECK_INPUT(fields.size() == 2,
-                           traction_entry + ": expected 'ids : expressions' in '" +
-                             condition + "'");
+                           traction_entry + ": expected 'ids : expressions' in '" + condition +
+                             "'");
           Traction tr;
-          tr.ids      = parse_ids(fields[0], traction_entry);
-          tr.function = make_parsed_function<dim>(fields[1], dim, function_constants,
-                                                  traction_entry);
+          tr.ids = parse_ids(fields[0], traction_entry);
+          tr.function =
+            make_parsed_function<dim>(fields[1], dim, function_constants, traction_entry);
           for (const auto id : tr.ids)
             IFEM_CHECK_INPUT(seen.insert(id).second,
                              traction_entry + ": boundary id " + std::to_string(id) +
@@ -199,8 +199,8 @@ namespace ifem
       auto check = [&](const types::boundary_id id, const std::string &entry) {
         IFEM_CHECK_INPUT(mesh_ids.count(id) == 1,
                          "Fluid boundary conditions/" + entry + ": boundary id " +
-                           std::to_string(id) + " is not on the fluid mesh (its ids: " +
-                           available.str() + ")");
+                           std::to_string(id) +
+                           " is not on the fluid mesh (its ids: " + available.str() + ")");
       };
       for (const auto &d : dirichlet_conditions)
         for (const auto id : d.ids)

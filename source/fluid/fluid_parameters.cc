@@ -104,15 +104,14 @@ namespace ifem
         density         = prm.get_double("Density");
         viscosity       = prm.get_double("Viscosity");
         IFEM_CHECK_INPUT(viscosity > 0,
-                         "Fluid/Viscosity: must be positive (got " +
-                           prm.get("Viscosity") + ")");
-        IFEM_CHECK_INPUT(density > 0,
-                         "Fluid/Density: must be positive (got " + prm.get("Density") +
+                         "Fluid/Viscosity: must be positive (got " + prm.get("Viscosity") +
                            ")");
-        viscous_form = prm.get("Viscous term") == "symmetric" ? ViscousForm::symmetric :
-                                                                ViscousForm::laplacian;
-        grad_div     = prm.get_double("Grad-div stabilisation");
-        body_force   = prm.get("Body force");
+        IFEM_CHECK_INPUT(density > 0,
+                         "Fluid/Density: must be positive (got " + prm.get("Density") + ")");
+        viscous_form     = prm.get("Viscous term") == "symmetric" ? ViscousForm::symmetric :
+                                                                    ViscousForm::laplacian;
+        grad_div         = prm.get_double("Grad-div stabilisation");
+        body_force       = prm.get("Body force");
         initial_velocity = prm.get("Initial velocity");
 
         const std::string ts = prm.get("Time scheme");
@@ -127,11 +126,11 @@ namespace ifem
         if (time_scheme == TimeScheme::steady && convection != Convection::none)
           convection = Convection::newton; // the steady equations are solved by Newton
 
-        nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+        nonlinear_tolerance          = prm.get_double("Nonlinear tolerance");
         nonlinear_relative_tolerance = prm.get_double("Nonlinear relative tolerance");
-        max_nonlinear_iterations = prm.get_integer("Max nonlinear iterations");
-        linear_solver = prm.get("Linear solver") == "fgmres" ? LinearSolver::fgmres :
-                                                               LinearSolver::direct;
+        max_nonlinear_iterations     = prm.get_integer("Max nonlinear iterations");
+        linear_solver =
+          prm.get("Linear solver") == "fgmres" ? LinearSolver::fgmres : LinearSolver::direct;
         direct_solver_package     = prm.get("Direct solver package");
         linear_relative_tolerance = prm.get_double("Linear relative tolerance");
         max_linear_iterations     = prm.get_integer("Max linear iterations");

@@ -48,9 +48,9 @@ namespace ifem
                                       const TrilinosWrappers::PreconditionAMG *laplace_amg,
                                       const AffineConstraints<double> &laplace_constraints,
                                       const double                     laplace_coefficient,
-                                      const IndexSet &owned_pressure_dofs,
-                                      const IndexSet &owned_dofs,
-                                      const MPI_Comm  comm)
+                                      const IndexSet                  &owned_pressure_dofs,
+                                      const IndexSet                  &owned_dofs,
+                                      const MPI_Comm                   comm)
           : system_matrix(system_matrix)
           , amg(amg)
           , laplace_amg(laplace_amg)
@@ -60,7 +60,8 @@ namespace ifem
           , tmp(owned_dofs, comm)
           , tmp2(owned_dofs, comm)
           , tmp3(owned_dofs, comm)
-        {}
+        {
+        }
 
         void
         vmult(VectorType &dst, const VectorType &src) const
@@ -169,8 +170,7 @@ namespace ifem
       DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
       const FEValuesExtractors::Scalar pressure(dim);
       owned_pressure_dofs = DoFTools::extract_dofs(dof_handler, fe.component_mask(pressure));
-      n_velocity_dofs =
-        DoFTools::count_dofs_per_fe_block(dof_handler, block_component)[0];
+      n_velocity_dofs     = DoFTools::count_dofs_per_fe_block(dof_handler, block_component)[0];
 
       make_constraints();
 
@@ -206,8 +206,7 @@ namespace ifem
                                           sparsity,
                                           zero_constraints,
                                           false,
-                                          Utilities::MPI::this_mpi_process(
-                                            mpi_communicator));
+                                          Utilities::MPI::this_mpi_process(mpi_communicator));
           sparsity.compress();
           preconditioner_matrix.reinit(sparsity);
           pressure_laplace_matrix.reinit(sparsity);
@@ -242,10 +241,10 @@ namespace ifem
       types::global_dof_index pinned = numbers::invalid_dof_index;
       if (pin_pressure)
         {
-          const types::global_dof_index first =
-            owned_pressure_dofs.n_elements() > 0 ? *owned_pressure_dofs.begin() :
-                                                   dof_handler.n_dofs();
-          pinned = Utilities::MPI::min(first, mpi_communicator);
+          const types::global_dof_index first = owned_pressure_dofs.n_elements() > 0 ?
+                                                  *owned_pressure_dofs.begin() :
+                                                  dof_handler.n_dofs();
+          pinned                              = Utilities::MPI::min(first, mpi_communicator);
         }
 
       for (const bool homogeneous : {true, false})
@@ -264,8 +263,8 @@ namespace ifem
                   VectorTools::interpolate_boundary_values(
                     mapping, dof_handler, id, *d.function, c, d.mask);
               }
-          if (pinned != numbers::invalid_dof_index && locally_relevant_dofs.is_element(pinned) &&
-              !c.is_constrained(pinned))
+          if (pinned != numbers::invalid_dof_index &&
+              locally_relevant_dofs.is_element(pinned) && !c.is_constrained(pinned))
             c.add_line(pinned);
           c.close();
         }
@@ -285,7 +284,9 @@ namespace ifem
               natural.erase(id);
         const FEValuesExtractors::Scalar pressure(dim);
         for (const auto id : natural)
-          VectorTools::interpolate_boundary_values(mapping, dof_handler, id,
+          VectorTools::interpolate_boundary_values(mapping,
+                                                   dof_handler,
+                                                   id,
                                                    Functions::ZeroFunction<dim>(dim + 1),
                                                    pressure_laplace_constraints,
                                                    fe.component_mask(pressure));
@@ -299,7 +300,8 @@ namespace ifem
     void
     NavierStokes<dim>::set_initial_velocity(const Function<dim> &velocity)
     {
-      AssertThrow(velocity.n_components == dim + 1, ExcDimensionMismatch(velocity.n_components, dim + 1));
+      AssertThrow(velocity.n_components == dim + 1,
+                  ExcDimensionMismatch(velocity.n_components, dim + 1));
       VectorType owned(locally_owned_dofs, mpi_communicator);
       VectorTools::interpolate(mapping, dof_handler, velocity, owned);
       current_constraints.distribute(owned);
@@ -320,11 +322,12 @@ namespace ifem
     {
       const bool assemble_preconditioner =
         assemble_matrix && parameters.linear_solver == LinearSolver::fgmres;
-      const bool assemble_pressure_laplace = assemble_preconditioner && form.mass_coefficient != 0;
+      const bool assemble_pressure_laplace =
+        assemble_preconditioner && form.mass_coefficient != 0;
 
       const QGauss<dim>     quadrature(parameters.velocity_degree + 1);
       const QGauss<dim - 1> face_quadrature(parameters.velocity_degree + 1);
-      UpdateFlags flags = update_values | update_gradients | update_JxW_values;
+      UpdateFlags           flags = update_values | update_gradients | update_JxW_values;
       if (body_force)
         flags |= update_quadrature_points;
       FEValues<dim>     fe_values(mapping, fe, quadrature, flags);
@@ -334,8 +337,8 @@ namespace ifem
                                        update_values | update_quadrature_points |
                                          update_JxW_values);
 
-      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
-      const unsigned int n_q           = quadrature.size();
+      const unsigned int               dofs_per_cell = fe.n_dofs_per_cell();
+      const unsigned int               n_q           = quadrature.size();
       const FEValuesExtractors::Vector velocities(0);
 
       FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
@@ -343,7 +346,7 @@ namespace ifem
       FullMatrix<double>                   cell_laplace(dofs_per_cell, dofs_per_cell);
       Vector<double>                       cell_rhs(dofs_per_cell);
       std::vector<types::global_dof_index> local_dof_indices(dofs_per_cell);
-      std::vector<double> x_local(dofs_per_cell), h_local(dofs_per_cell),
+      std::vector<double>                  x_local(dofs_per_cell), h_local(dofs_per_cell),
         w_local(dofs_per_cell);
       std::vector<Vector<double>> force_values(n_q, Vector<double>(dim));
 
@@ -355,14 +358,14 @@ namespace ifem
       std::vector<double>         phi(dofs_per_cell);
       std::vector<Tensor<1, dim>> grad_phi(dofs_per_cell);
 
-      const double rho   = parameters.density;
-      const double mu    = parameters.viscosity;
-      const double gamma = parameters.grad_div;
-      const bool   symmetric = parameters.viscous_form == ViscousForm::symmetric;
-      const double a0dt  = form.mass_coefficient;
-      const bool   has_traction = !boundary_conditions.traction().empty();
+      const double rho           = parameters.density;
+      const double mu            = parameters.viscosity;
+      const double gamma         = parameters.grad_div;
+      const bool   symmetric     = parameters.viscous_form == ViscousForm::symmetric;
+      const double a0dt          = form.mass_coefficient;
+      const bool   has_traction  = !boundary_conditions.traction().empty();
       const double schur_scaling = 1.0 / (mu + gamma);
-      const bool   transient = form.use_history && a0dt != 0;
+      const bool   transient     = form.use_history && a0dt != 0;
       const bool   need_w =
         form.convection == Convection::oseen || form.convection == Convection::imex;
 
@@ -399,8 +402,8 @@ namespace ifem
                 double         p = 0;
                 for (unsigned int k = 0; k < dofs_per_cell; ++k)
                   {
-                    phi[k]             = fe_values.shape_value(k, q);
-                    grad_phi[k]        = fe_values.shape_grad(k, q);
+                    phi[k]               = fe_values.shape_value(k, q);
+                    grad_phi[k]          = fe_values.shape_grad(k, q);
                     const unsigned int c = component[k];
                     if (c == dim)
                       {
@@ -440,10 +443,10 @@ namespace ifem
                 if (body_force)
                   for (unsigned int d = 0; d < dim; ++d)
                     m[d] -= force_values[q][d];
-                const Tensor<2, dim> T =
-                  symmetric ? Tensor<2, dim>(mu * (grad_u + transpose(grad_u))) :
-                              Tensor<2, dim>(mu * grad_u);
-                const double pressure_term = gamma * div_u - p;
+                const Tensor<2, dim> T             = symmetric ?
+                                                       Tensor<2, dim>(mu * (grad_u + transpose(grad_u))) :
+                                                       Tensor<2, dim>(mu * grad_u);
+                const double         pressure_term = gamma * div_u - p;
 
                 for (unsigned int i = 0; i < dofs_per_cell; ++i)
                   {
@@ -460,9 +463,9 @@ namespace ifem
                   for (unsigned int i = 0; i < dofs_per_cell; ++i)
                     for (unsigned int j = 0; j < dofs_per_cell; ++j)
                       if (component[i] == component[j])
-                        cell_laplace(i, j) += (component[i] == dim ? grad_phi[i] * grad_phi[j] :
-                                                                     phi[i] * phi[j]) *
-                                              JxW;
+                        cell_laplace(i, j) +=
+                          (component[i] == dim ? grad_phi[i] * grad_phi[j] : phi[i] * phi[j]) *
+                          JxW;
                 for (unsigned int j = 0; j < dofs_per_cell; ++j)
                   {
                     const unsigned int cj = component[j];
@@ -507,7 +510,8 @@ namespace ifem
             if (has_traction)
               for (const auto f : cell->face_indices())
                 if (cell->face(f)->at_boundary())
-                  if (const auto *h = boundary_conditions.traction_on(cell->face(f)->boundary_id()))
+                  if (const auto *h =
+                        boundary_conditions.traction_on(cell->face(f)->boundary_id()))
                     {
                       fe_face_values.reinit(cell, f);
                       for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
@@ -534,9 +538,10 @@ namespace ifem
       TimerOutput::Scope scope(timer,
                                assemble_matrix ? "fluid: assemble matrix and residual" :
                                                  "fluid: assemble residual");
-      const bool assemble_preconditioner =
+      const bool         assemble_preconditioner =
         assemble_matrix && parameters.linear_solver == LinearSolver::fgmres;
-      const bool assemble_pressure_laplace = assemble_preconditioner && form.mass_coefficient != 0;
+      const bool assemble_pressure_laplace =
+        assemble_preconditioner && form.mass_coefficient != 0;
       if (assemble_matrix)
         system_matrix = 0;
       if (assemble_preconditioner)
@@ -610,7 +615,7 @@ namespace ifem
               }
 
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      const auto touches_boundary = [&](const auto &cell) {
+      const auto                           touches_boundary = [&](const auto &cell) {
         cell->get_dof_indices(dofs);
         for (unsigned int i = 0; i < dofs.size(); ++i)
           {
@@ -655,12 +660,12 @@ namespace ifem
           direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
             *direct_control,
             TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                            parameters.direct_solver_package));
+                                                           parameters.direct_solver_package));
           direct_solver->initialize(system_matrix);
         }
       else
         {
-          TimerOutput::Scope scope(timer, "fluid: build AMG");
+          TimerOutput::Scope                                scope(timer, "fluid: build AMG");
           TrilinosWrappers::PreconditionAMG::AdditionalData data;
           data.elliptic              = false;
           data.higher_order_elements = true;
@@ -701,10 +706,10 @@ namespace ifem
         }
       else
         {
-          TimerOutput::Scope scope(timer, "fluid: FGMRES");
-          SolverControl control(parameters.max_linear_iterations,
+          TimerOutput::Scope            scope(timer, "fluid: FGMRES");
+          SolverControl                 control(parameters.max_linear_iterations,
                                 parameters.linear_relative_tolerance * rhs.l2_norm());
-          SolverFGMRES<VectorType> solver(control,
+          SolverFGMRES<VectorType>      solver(control,
                                           SolverFGMRES<VectorType>::AdditionalData(100));
           BlockTriangularPreconditioner preconditioner(system_matrix,
                                                        *amg,
@@ -737,10 +742,10 @@ namespace ifem
     unsigned int
     NavierStokes<dim>::newton(const StepForm &form, const bool stokes_start)
     {
-      VectorType &update  = work[0];
-      VectorType &iterate = work[1];
-      const bool nonlinear = form.convection == Convection::newton;
-      double     first_newton_residual = -1;
+      VectorType &update                = work[0];
+      VectorType &iterate               = work[1];
+      const bool  nonlinear             = form.convection == Convection::newton;
+      double      first_newton_residual = -1;
 
       for (unsigned int it = 0; it <= parameters.max_nonlinear_iterations; ++it)
         {
@@ -749,11 +754,11 @@ namespace ifem
             this_form.convection = Convection::none;
 
           // The matrix depends on the iterate only with Newton, on the step with Oseen.
-          const bool matrix_changes =
-            this_form.convection == Convection::newton ||
-            this_form.convection == Convection::oseen || !matrix_is_factorised ||
-            factorised_coefficient != this_form.mass_coefficient ||
-            factorised_convection != this_form.convection;
+          const bool matrix_changes = this_form.convection == Convection::newton ||
+                                      this_form.convection == Convection::oseen ||
+                                      !matrix_is_factorised ||
+                                      factorised_coefficient != this_form.mass_coefficient ||
+                                      factorised_convection != this_form.convection;
 
           assemble(this_form, matrix_changes);
           last_residual_norm = system_rhs.l2_norm();
@@ -879,9 +884,9 @@ namespace ifem
       evaluation_point = owned;
 
       StepForm form;
-      form.mass_coefficient = a0 / dt;
-      form.convection       = parameters.convection;
-      form.use_history      = true;
+      form.mass_coefficient  = a0 / dt;
+      form.convection        = parameters.convection;
+      form.use_history       = true;
       const unsigned int its = newton(form, false);
       check_finite(evaluation_point, new_time);
 
@@ -932,8 +937,8 @@ namespace ifem
     double
     NavierStokes<dim>::mean_pressure(const VectorType &ghosted) const
     {
-      const QGauss<dim>  quadrature(parameters.velocity_degree + 1);
-      FEValues<dim>      fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+      const QGauss<dim>   quadrature(parameters.velocity_degree + 1);
+      FEValues<dim>       fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
       std::vector<double> p(quadrature.size());
       double              integral = 0, volume = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -957,8 +962,8 @@ namespace ifem
     double
     NavierStokes<dim>::cfl_number(const double dt) const
     {
-      const QGauss<dim> quadrature(2);
-      FEValues<dim>     fe_values(mapping, fe, quadrature, update_values);
+      const QGauss<dim>           quadrature(2);
+      FEValues<dim>               fe_values(mapping, fe, quadrature, update_values);
       std::vector<Tensor<1, dim>> v(quadrature.size());
       double                      cfl = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -969,8 +974,9 @@ namespace ifem
             double vmax = 0;
             for (const auto &vq : v)
               vmax = std::max(vmax, vq.norm());
-            cfl = std::max(cfl, vmax * dt * parameters.velocity_degree /
-                                  cell->minimum_vertex_distance());
+            cfl = std::max(cfl,
+                           vmax * dt * parameters.velocity_degree /
+                             cell->minimum_vertex_distance());
           }
       return Utilities::MPI::max(cfl, mpi_communicator);
     }

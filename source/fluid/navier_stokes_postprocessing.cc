@@ -75,7 +75,8 @@ namespace ifem
     NavierStokes<dim>::pressure_at(const Point<dim> &point) const
     {
       // the mesh is fixed: find the cell holding a point once, then reuse it
-      auto cached = std::find_if(point_cache.begin(), point_cache.end(),
+      auto cached = std::find_if(point_cache.begin(),
+                                 point_cache.end(),
                                  [&](const auto &entry) { return entry.point == point; });
       if (cached == point_cache.end())
         {
@@ -88,7 +89,7 @@ namespace ifem
               if (cell_and_point.first.state() == IteratorState::valid &&
                   cell_and_point.first->is_locally_owned())
                 {
-                  location.cell       = cell_and_point.first;
+                  location.cell = cell_and_point.first;
                   location.unit_point =
                     GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second);
                   location.owned = true;
@@ -136,13 +137,23 @@ namespace ifem
       const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0, dim), dim + 1);
       const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
 
-      VectorTools::integrate_difference(mapping, dof_handler, solution(), exact_solution,
-                                        cellwise, quadrature, VectorTools::L2_norm,
+      VectorTools::integrate_difference(mapping,
+                                        dof_handler,
+                                        solution(),
+                                        exact_solution,
+                                        cellwise,
+                                        quadrature,
+                                        VectorTools::L2_norm,
                                         &velocity_mask);
       const double u_l2 =
         VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
-      VectorTools::integrate_difference(mapping, dof_handler, solution(), exact_solution,
-                                        cellwise, quadrature, VectorTools::H1_seminorm,
+      VectorTools::integrate_difference(mapping,
+                                        dof_handler,
+                                        solution(),
+                                        exact_solution,
+                                        cellwise,
+                                        quadrature,
+                                        VectorTools::H1_seminorm,
                                         &velocity_mask);
       const double u_h1 =
         VectorTools::compute_global_error(triangulation, cellwise, VectorTools::H1_seminorm);
@@ -151,7 +162,9 @@ namespace ifem
       double exact_mean = 0;
       if (pin_pressure)
         {
-          FEValues<dim> fe_values(mapping, fe, quadrature,
+          FEValues<dim> fe_values(mapping,
+                                  fe,
+                                  quadrature,
                                   update_quadrature_points | update_JxW_values);
           double        integral = 0, volume = 0;
           for (const auto &cell : dof_handler.active_cell_iterators())
@@ -173,10 +186,17 @@ namespace ifem
       for (const auto i : owned_pressure_dofs)
         shifted(i) += exact_mean;
       shifted.compress(VectorOperation::add);
-      TrilinosWrappers::MPI::Vector shifted_ghosted(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
+      TrilinosWrappers::MPI::Vector shifted_ghosted(locally_owned_dofs,
+                                                    locally_relevant_dofs,
+                                                    mpi_communicator);
       shifted_ghosted = shifted;
-      VectorTools::integrate_difference(mapping, dof_handler, shifted_ghosted, exact_solution,
-                                        cellwise, quadrature, VectorTools::L2_norm,
+      VectorTools::integrate_difference(mapping,
+                                        dof_handler,
+                                        shifted_ghosted,
+                                        exact_solution,
+                                        cellwise,
+                                        quadrature,
+                                        VectorTools::L2_norm,
                                         &pressure_mask);
       const double p_l2 =
         VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
@@ -203,16 +223,17 @@ namespace ifem
       subdomain_indicator.reinit(triangulation.n_active_cells());
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
-          subdomain_indicator(cell->active_cell_index()) = triangulation.locally_owned_subdomain();
+          subdomain_indicator(cell->active_cell_index()) =
+            triangulation.locally_owned_subdomain();
       data_out.add_data_vector(subdomain_indicator, "subdomain");
     }
 
 
 
-#define IFEM_INSTANTIATE(dim)                                                               \
-  template double         NavierStokes<dim>::pressure_at(const Point<dim> &) const;          \
-  template std::array<double, 3> NavierStokes<dim>::errors_against(const Function<dim> &)    \
-    const;                                                                                   \
+#define IFEM_INSTANTIATE(dim)                                                              \
+  template double                NavierStokes<dim>::pressure_at(const Point<dim> &) const; \
+  template std::array<double, 3> NavierStokes<dim>::errors_against(const Function<dim> &)  \
+    const;                                                                                 \
   template void NavierStokes<dim>::attach_output(DataOut<dim> &) const;
 
     IFEM_INSTANTIATE(2)

@@ -86,9 +86,9 @@ namespace ifem
   int
   run_application(int argc, char **argv)
   {
-    const bool   is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    RunOptions   options;
-    std::string  scene_file;
+    const bool               is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    RunOptions               options;
+    std::string              scene_file;
     std::vector<std::string> overrides;
 
     ParameterHandler prm;

@@ -53,7 +53,8 @@ namespace ifem
             const std::string  reference = scene.refine_mesh ? "cells" : "steps";
             const unsigned int exponent  = scene.refine_mesh ? dim : 1;
             for (const auto *c : {"u L2", "u H1", "p L2"})
-              convergence.evaluate_convergence_rates(c, reference,
+              convergence.evaluate_convergence_rates(c,
+                                                     reference,
                                                      ConvergenceTable::reduction_rate_log2,
                                                      exponent);
           }
@@ -107,10 +108,10 @@ namespace ifem
     fluid.setup(scene.start_time);
     if (!fluid_parameters.initial_velocity.empty())
       {
-        IFEM_CHECK_INPUT(Utilities::split_string_list(fluid_parameters.initial_velocity, ';')
-                             .size() == dim,
-                         "Fluid/Initial velocity: expected " + std::to_string(dim) +
-                           " expressions separated by ';'");
+        IFEM_CHECK_INPUT(
+          Utilities::split_string_list(fluid_parameters.initial_velocity, ';').size() == dim,
+          "Fluid/Initial velocity: expected " + std::to_string(dim) +
+            " expressions separated by ';'");
         auto v0 = make_parsed_function<dim>(fluid_parameters.initial_velocity + ";0",
                                             dim + 1,
                                             boundary_conditions.constants(),
@@ -119,20 +120,21 @@ namespace ifem
         fluid.set_initial_velocity(*v0);
       }
 
-    const auto   n_fields = fluid.n_dofs_per_field();
-    const bool   steady   = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
-    const char  *scheme_names[] = {"steady", "backward Euler", "BDF2"};
-    const char  *convection_names[] = {"none (Stokes)", "Newton", "Oseen", "IMEX"};
-    pcout << "Fluid" << (scene.convergence_cycles > 1 ? " (cycle " + std::to_string(cycle) + ")" : "")
+    const auto  n_fields           = fluid.n_dofs_per_field();
+    const bool  steady             = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
+    const char *scheme_names[]     = {"steady", "backward Euler", "BDF2"};
+    const char *convection_names[] = {"none (Stokes)", "Newton", "Oseen", "IMEX"};
+    pcout << "Fluid"
+          << (scene.convergence_cycles > 1 ? " (cycle " + std::to_string(cycle) + ")" : "")
           << ": " << triangulation.n_global_active_cells() << " cells, " << fluid.n_dofs()
-          << " DoFs (" << n_fields.first << " velocity + " << n_fields.second
-          << " pressure), Q" << fluid_parameters.velocity_degree << "/Q"
-          << fluid_parameters.velocity_degree - 1 << ", "
-          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n"
+          << " DoFs (" << n_fields.first << " velocity + " << n_fields.second << " pressure), Q"
+          << fluid_parameters.velocity_degree << "/Q" << fluid_parameters.velocity_degree - 1
+          << ", " << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n"
           << "  time scheme: " << scheme_names[static_cast<int>(fluid_parameters.time_scheme)]
           << ", convection: " << convection_names[static_cast<int>(fluid_parameters.convection)]
           << ", linear solver: "
-          << (fluid_parameters.linear_solver == fluid::LinearSolver::direct ? "direct" : "FGMRES")
+          << (fluid_parameters.linear_solver == fluid::LinearSolver::direct ? "direct" :
+                                                                              "FGMRES")
           << "\n";
     {
       std::set<types::boundary_id> ids;
@@ -156,7 +158,8 @@ namespace ifem
       DataOut<dim>       data_out;
       data_out.attach_dof_handler(fluid.get_dof_handler());
       fluid.attach_output(data_out);
-      const unsigned int sub = scene.subdivisions ? scene.subdivisions : fluid_parameters.velocity_degree;
+      const unsigned int sub =
+        scene.subdivisions ? scene.subdivisions : fluid_parameters.velocity_degree;
       data_out.build_patches(fluid.get_mapping(), sub, DataOut<dim>::curved_inner_cells);
       series.write(data_out, t);
     };
@@ -164,7 +167,8 @@ namespace ifem
     std::vector<std::string> columns = {"time"};
     for (const auto &c : functionals.columns())
       columns.push_back(c);
-    io::CSVTable csv(dir + "/" + scene.output_name + "_functionals.csv", columns,
+    io::CSVTable        csv(dir + "/" + scene.output_name + "_functionals.csv",
+                     columns,
                      last_cycle && is_root && !functionals.empty());
     std::vector<double> values;
     auto                record_functionals = [&](const double t) {
@@ -220,12 +224,14 @@ namespace ifem
                 const unsigned int its = fluid.advance(used_dt);
                 t                      = fluid.time();
                 record_functionals(t);
-                if (scene.progress_interval && (step % scene.progress_interval == 0 || step == n_steps))
+                if (scene.progress_interval &&
+                    (step % scene.progress_interval == 0 || step == n_steps))
                   {
                     pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
-                          << std::setprecision(4) << t << "  dt = " << std::setprecision(2) << used_dt
-                          << "  CFL = " << std::fixed << std::setprecision(3) << fluid.cfl_number(used_dt)
-                          << std::scientific << std::setprecision(2) << "  residual0 = " << fluid.last_residual()
+                          << std::setprecision(4) << t << "  dt = " << std::setprecision(2)
+                          << used_dt << "  CFL = " << std::fixed << std::setprecision(3)
+                          << fluid.cfl_number(used_dt) << std::scientific
+                          << std::setprecision(2) << "  residual0 = " << fluid.last_residual()
                           << std::defaultfloat;
                     if (fluid_parameters.convection == fluid::Convection::newton)
                       pcout << "  Newton its = " << its;
@@ -234,11 +240,12 @@ namespace ifem
                         options.print_timing)
                       pcout << "  FGMRES its = " << fluid.linear_iterations();
                     if (options.print_timing)
-                      pcout << "  wall = " << std::fixed << std::setprecision(1) << wall_clock.wall_time() << " s"
-                            << std::defaultfloat;
+                      pcout << "  wall = " << std::fixed << std::setprecision(1)
+                            << wall_clock.wall_time() << " s" << std::defaultfloat;
                     pcout << std::endl; // flushed: long runs are followed with tail -f
                   }
-                if (scene.output_interval && (step % scene.output_interval == 0 || step == n_steps))
+                if (scene.output_interval &&
+                    (step % scene.output_interval == 0 || step == n_steps))
                   write_vtu(t);
               }
             n_steps_taken = n_steps;
@@ -263,7 +270,8 @@ namespace ifem
 
     if (!scene.exact_solution.empty())
       {
-        auto exact = make_parsed_function<dim>(scene.exact_solution, dim + 1,
+        auto exact = make_parsed_function<dim>(scene.exact_solution,
+                                               dim + 1,
                                                boundary_conditions.constants(),
                                                "Verification/Exact solution");
         exact->set_time(t);
@@ -273,7 +281,9 @@ namespace ifem
         convergence.add_value("dofs", fluid.n_dofs());
         if (!steady)
           {
-            convergence.add_value("dt", scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0));
+            convergence.add_value("dt",
+                                  scene.time_step /
+                                    (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0));
             convergence.add_value("steps", n_steps_taken);
           }
         convergence.add_value("u L2", errors[0]);

@@ -14,7 +14,8 @@ namespace ifem
       : directory(directory.empty() || directory.back() == '/' ? directory : directory + "/")
       , name(name)
       , comm(comm)
-    {}
+    {
+    }
 
 
 
@@ -35,9 +36,13 @@ namespace ifem
 
 
 
-    template std::string OutputSeries::write(const DataOut<2, 2> &, const double);
-    template std::string OutputSeries::write(const DataOut<3, 3> &, const double);
-    template std::string OutputSeries::write(const DataOut<1, 2> &, const double);
-    template std::string OutputSeries::write(const DataOut<2, 3> &, const double);
+    template std::string
+    OutputSeries::write(const DataOut<2, 2> &, const double);
+    template std::string
+    OutputSeries::write(const DataOut<3, 3> &, const double);
+    template std::string
+    OutputSeries::write(const DataOut<1, 2> &, const double);
+    template std::string
+    OutputSeries::write(const DataOut<2, 3> &, const double);
   } // namespace io
 } // namespace ifem

@@ -21,9 +21,9 @@ namespace ifem
   {
     /** Declares the entries in the current subsection of @p prm. */
     static void
-    declare_parameters(ParameterHandler &prm,
-                       const std::string &default_generator = "hyper_cube",
-                       const std::string &default_arguments = "0: 1: false",
+    declare_parameters(ParameterHandler  &prm,
+                       const std::string &default_generator   = "hyper_cube",
+                       const std::string &default_arguments   = "0: 1: false",
                        const unsigned int default_refinements = 3);
 
     /** Reads the entries from the current subsection of @p prm. */

@@ -17,7 +17,8 @@ namespace ifem
   public:
     explicit InputError(const std::string &message)
       : std::runtime_error(message)
-    {}
+    {
+    }
   };
 
   /**
@@ -29,7 +30,8 @@ namespace ifem
   public:
     explicit RunAborted(const std::string &message)
       : std::runtime_error(message)
-    {}
+    {
+    }
   };
 } // namespace ifem
 
@@ -37,10 +39,10 @@ namespace ifem
  * Throws ifem::InputError with @p message unless @p condition holds. The message should name
  * the parameter (subsection/entry) that is wrong and what was expected.
  */
-#define IFEM_CHECK_INPUT(condition, message)                                   \
-  do                                                                           \
-    {                                                                          \
-      if (!(condition))                                                        \
-        throw ::ifem::InputError(message);                                     \
-    }                                                                          \
+#define IFEM_CHECK_INPUT(condition, message) \
+  do                                         \
+    {                                        \
+      if (!(condition))                      \
+        throw ::ifem::InputError(message);   \
+    }                                        \
   while (false)

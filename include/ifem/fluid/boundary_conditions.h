@@ -97,7 +97,8 @@ namespace ifem
       std::string
       describe(const std::set<types::boundary_id> &mesh_ids) const;
 
-      /** The constants of the "Constants" entry (e.g. for the body force and exact solution). */
+      /** The constants of the "Constants" entry (e.g. for the body force and exact solution).
+       */
       const std::map<std::string, double> &
       constants() const
       {

@@ -21,10 +21,10 @@ namespace ifem
     /** How the convective term rho (v . grad) v enters a time step. */
     enum class Convection
     {
-      none,     ///< Stokes flow
-      newton,   ///< fully implicit, Newton iterations on every step
-      oseen,    ///< linearised about the extrapolated velocity: one linear solve per step
-      imex      ///< explicit with the extrapolated velocity: the matrix is constant
+      none,   ///< Stokes flow
+      newton, ///< fully implicit, Newton iterations on every step
+      oseen,  ///< linearised about the extrapolated velocity: one linear solve per step
+      imex    ///< explicit with the extrapolated velocity: the matrix is constant
     };
 
     /** The linear solver for the saddle-point system. */
@@ -59,19 +59,19 @@ namespace ifem
       double       viscosity       = 1.0;
       ViscousForm  viscous_form    = ViscousForm::laplacian;
       double       grad_div        = 0.0;
-      std::string  body_force;      ///< per unit volume, one expression per component, ';'
+      std::string  body_force;       ///< per unit volume, one expression per component, ';'
       std::string  initial_velocity; ///< one expression per component, ';'; empty: rest
-      TimeScheme   time_scheme     = TimeScheme::bdf2;
-      Convection   convection      = Convection::imex;
+      TimeScheme   time_scheme = TimeScheme::bdf2;
+      Convection   convection  = Convection::imex;
 
-      double       nonlinear_tolerance     = 1e-10;
+      double       nonlinear_tolerance          = 1e-10;
       double       nonlinear_relative_tolerance = 1e-12;
-      unsigned int max_nonlinear_iterations = 20;
+      unsigned int max_nonlinear_iterations     = 20;
 
-      LinearSolver linear_solver            = LinearSolver::direct;
+      LinearSolver linear_solver             = LinearSolver::direct;
       double       linear_relative_tolerance = 1e-8;
-      unsigned int max_linear_iterations    = 500;
-      std::string  direct_solver_package    = "Amesos_Mumps";
+      unsigned int max_linear_iterations     = 500;
+      std::string  direct_solver_package     = "Amesos_Mumps";
     };
   } // namespace fluid
 } // namespace ifem

@@ -47,8 +47,9 @@ namespace ifem
      * assembled and factorised once and every later step costs one residual assembly and
      * one back-substitution.
      *
-     * The system is one Trilinos matrix (the pressure DoFs are known as an IndexSet) so that the direct solver (MUMPS) can factorise it. The FGMRES path
-     * assembles in addition a block-diagonal preconditioner matrix diag(A, M_p / (mu+gamma)).
+     * The system is one Trilinos matrix (the pressure DoFs are known as an IndexSet) so that
+     * the direct solver (MUMPS) can factorise it. The FGMRES path assembles in addition a
+     * block-diagonal preconditioner matrix diag(A, M_p / (mu+gamma)).
      *
      * The class owns the fluid's DoFHandler, constraints, matrices and solution history; the
      * triangulation belongs to the caller (the coupling will put particles on it).
@@ -167,7 +168,8 @@ namespace ifem
         return {n_velocity_dofs, dof_handler.n_dofs() - n_velocity_dofs};
       }
 
-      /** True when the pressure is fixed only up to a constant (and is normalised to mean 0). */
+      /** True when the pressure is fixed only up to a constant (and is normalised to mean 0).
+       */
       bool
       pressure_is_pinned() const
       {
@@ -222,9 +224,9 @@ namespace ifem
       TimerOutput                               &timer;
       MPI_Comm                                   mpi_communicator;
 
-      FESystem<dim>   fe;
+      FESystem<dim>      fe;
       MappingQCache<dim> mapping; ///< MappingQ(degree), evaluated once on the fixed mesh
-      DoFHandler<dim> dof_handler;
+      DoFHandler<dim>    dof_handler;
 
       IndexSet                  locally_owned_dofs;
       IndexSet                  locally_relevant_dofs;
@@ -240,29 +242,29 @@ namespace ifem
       AffineConstraints<double>      pressure_laplace_constraints;
       TrilinosWrappers::MPI::Vector  system_rhs;
 
-      TrilinosWrappers::MPI::Vector present_solution;  ///< ghosted, at current_time
-      TrilinosWrappers::MPI::Vector old_solution;      ///< ghosted, at current_time - dt_old
-      TrilinosWrappers::MPI::Vector history;           ///< ghosted: (a1 v^n + a2 v^n-1)/dt
-      TrilinosWrappers::MPI::Vector extrapolated;      ///< ghosted: the convecting velocity
-      TrilinosWrappers::MPI::Vector evaluation_point;  ///< ghosted: current Newton iterate
+      TrilinosWrappers::MPI::Vector present_solution; ///< ghosted, at current_time
+      TrilinosWrappers::MPI::Vector old_solution;     ///< ghosted, at current_time - dt_old
+      TrilinosWrappers::MPI::Vector history;          ///< ghosted: (a1 v^n + a2 v^n-1)/dt
+      TrilinosWrappers::MPI::Vector extrapolated;     ///< ghosted: the convecting velocity
+      TrilinosWrappers::MPI::Vector evaluation_point; ///< ghosted: current Newton iterate
       /** Owned work vectors of the time step (allocated once in setup()). */
       mutable std::array<TrilinosWrappers::MPI::Vector, 3> work;
 
-      std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
-      std::unique_ptr<TrilinosWrappers::PreconditionAMG>  amg;
-      std::unique_ptr<TrilinosWrappers::PreconditionAMG>  laplace_amg;
+      std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_solver;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> laplace_amg;
       double factorised_coefficient_for_laplace = 0; ///< a0/dt of the Cahouet-Chabard term
-      unsigned int last_linear_iterations = 0;
-      std::unique_ptr<SolverControl>                      direct_control;
+      unsigned int                   last_linear_iterations = 0;
+      std::unique_ptr<SolverControl> direct_control;
 
-      double       current_time        = 0;
-      double       last_dt             = 0;
-      unsigned int n_steps_taken       = 0;
-      double       last_residual_norm  = 0;
+      double       current_time           = 0;
+      double       last_dt                = 0;
+      unsigned int n_steps_taken          = 0;
+      double       last_residual_norm     = 0;
       double       factorised_coefficient = -1; ///< a0/dt of the matrix in the solver
       Convection   factorised_convection  = Convection::none;
       bool         matrix_is_factorised   = false;
-      StepForm     last_form;                    ///< for boundary_force()
+      StepForm     last_form; ///< for boundary_force()
       std::unique_ptr<FunctionParser<dim>> body_force;
 
       TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
@@ -272,10 +274,10 @@ namespace ifem
       /** Where pressure_at() found a point (the mesh is fixed, so this is done once). */
       struct PointLocation
       {
-        Point<dim>                                    point;
+        Point<dim>                                     point;
         typename DoFHandler<dim>::active_cell_iterator cell;
-        Point<dim>                                    unit_point;
-        bool                                          owned = false;
+        Point<dim>                                     unit_point;
+        bool                                           owned = false;
       };
       mutable std::vector<PointLocation> point_cache;
     };

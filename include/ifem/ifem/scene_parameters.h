@@ -27,14 +27,14 @@ namespace ifem
     double end_time   = 1;
     double time_step  = 1e-2;
 
-    std::string  output_directory = "output";
-    std::string  output_name      = "fluid";
-    unsigned int output_interval  = 10; ///< steps between VTU outputs; 0: none
+    std::string  output_directory  = "output";
+    std::string  output_name       = "fluid";
+    unsigned int output_interval   = 10; ///< steps between VTU outputs; 0: none
     unsigned int progress_interval = 10;
-    unsigned int subdivisions     = 0;  ///< of each cell in the VTU output; 0: the degree
+    unsigned int subdivisions      = 0; ///< of each cell in the VTU output; 0: the degree
 
-    std::string  exact_solution;         ///< dim+1 expressions, empty: none
-    unsigned int convergence_cycles = 1; ///< runs on successively refined meshes
+    std::string  exact_solution;             ///< dim+1 expressions, empty: none
+    unsigned int convergence_cycles = 1;     ///< runs on successively refined meshes
     bool         halve_time_step    = false; ///< and with dt halved each cycle
     bool         refine_mesh        = true;  ///< and with the mesh refined each cycle
   };

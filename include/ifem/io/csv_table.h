@@ -16,8 +16,9 @@ namespace ifem
     class CSVTable
     {
     public:
-      CSVTable(const std::string &filename, const std::vector<std::string> &columns,
-               const bool active);
+      CSVTable(const std::string              &filename,
+               const std::vector<std::string> &columns,
+               const bool                      active);
 
       void
       add_row(const std::vector<double> &values);

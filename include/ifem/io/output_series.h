@@ -38,9 +38,9 @@ namespace ifem
       }
 
     private:
-      std::string                                directory;
-      std::string                                name;
-      MPI_Comm                                   comm;
+      std::string                                 directory;
+      std::string                                 name;
+      MPI_Comm                                    comm;
       std::vector<std::pair<double, std::string>> records;
     };
   } // namespace io
