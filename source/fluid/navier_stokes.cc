@@ -17,6 +17,7 @@
 #include <ifem/fluid/navier_stokes.h>
 
 #include <cmath>
+#include <set>
 #include <unordered_set>
 
 namespace ifem
@@ -157,6 +158,8 @@ namespace ifem
       boundary_conditions.check_boundary_ids(mesh_ids);
       pin_pressure = boundary_conditions.velocity_prescribed_everywhere(mesh_ids);
 
+      point_cache.clear(); // (re)built for this mesh on first use
+      boundary_force_data.clear();
       // the mesh is fixed: compute the mapping's support points (manifold queries) once
       mapping.initialize(MappingQ<dim>(parameters.mapping_degree), triangulation);
       dof_handler.distribute_dofs(fe);
@@ -597,33 +600,45 @@ namespace ifem
     Tensor<1, dim>
     NavierStokes<dim>::boundary_force(const types::boundary_id id) const
     {
-      // velocity DoFs (per component) on faces of boundary id, on all cells this rank sees
-      std::array<std::unordered_set<types::global_dof_index>, dim> on_boundary;
-      std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial())
-          for (const auto f : cell->face_indices())
-            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
-              {
-                cell->face(f)->get_dof_indices(face_dofs);
-                for (unsigned int i = 0; i < face_dofs.size(); ++i)
+      // The mesh is fixed: find once the velocity DoFs (per component) on the faces of
+      // boundary id, on all cells this rank sees, and the owned cells that hold any of them.
+      auto &data = boundary_force_data[id];
+      if (!data.initialised)
+        {
+          std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (!cell->is_artificial())
+              for (const auto f : cell->face_indices())
+                if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
                   {
-                    const unsigned int c = fe.face_system_to_component_index(i).first;
-                    if (c < dim)
-                      on_boundary[c].insert(face_dofs[i]);
+                    cell->face(f)->get_dof_indices(face_dofs);
+                    for (unsigned int i = 0; i < face_dofs.size(); ++i)
+                      {
+                        const unsigned int c = fe.face_system_to_component_index(i).first;
+                        if (c < dim)
+                          data.dofs[c].insert(face_dofs[i]);
+                      }
+                  }
+          std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_indices(dofs);
+                for (unsigned int i = 0; i < dofs.size(); ++i)
+                  {
+                    const unsigned int c = fe.system_to_component_index(i).first;
+                    if (c < dim && data.dofs[c].count(dofs[i]) > 0)
+                      {
+                        data.cells.insert(cell->active_cell_index());
+                        break;
+                      }
                   }
               }
-
-      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      const auto                           touches_boundary = [&](const auto &cell) {
-        cell->get_dof_indices(dofs);
-        for (unsigned int i = 0; i < dofs.size(); ++i)
-          {
-            const unsigned int c = fe.system_to_component_index(i).first;
-            if (c < dim && on_boundary[c].count(dofs[i]) > 0)
-              return true;
-          }
-        return false;
+          data.initialised = true;
+        }
+      const auto &on_boundary      = data.dofs;
+      const auto  touches_boundary = [&](const auto &cell) {
+        return data.cells.count(cell->active_cell_index()) > 0;
       };
 
       Tensor<1, dim> force;

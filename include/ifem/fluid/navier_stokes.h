@@ -23,8 +23,11 @@
 #include <ifem/fluid/boundary_conditions.h>
 #include <ifem/fluid/fluid_parameters.h>
 
+#include <array>
+#include <map>
 #include <memory>
 #include <set>
+#include <unordered_set>
 
 namespace ifem
 {
@@ -48,8 +51,9 @@ namespace ifem
      * one back-substitution.
      *
      * The system is one Trilinos matrix (the pressure DoFs are known as an IndexSet) so that
-     * the direct solver (MUMPS) can factorise it. The FGMRES path assembles in addition a
-     * block-diagonal preconditioner matrix diag(A, M_p / (mu+gamma)).
+     * the direct solver (MUMPS) can factorise it. The FGMRES path assembles in addition the
+     * block-diagonal matrices diag(A, M_p / (mu+gamma)) and diag(M_u, L_p) of its
+     * preconditioner (see doc/fluid.md).
      *
      * The class owns the fluid's DoFHandler, constraints, matrices and solution history; the
      * triangulation belongs to the caller (the coupling will put particles on it).
@@ -110,7 +114,10 @@ namespace ifem
         return last_linear_iterations;
       }
 
-      /** max over cells of |v| dt / h, for the last step. */
+      /**
+       * The CFL number of the current solution for a step @p dt: the maximum over cells of
+       * |v| dt k / h, h the cell's smallest vertex distance and k the velocity degree.
+       */
       double
       cfl_number(const double dt) const;
 
@@ -280,6 +287,15 @@ namespace ifem
         bool                                           owned = false;
       };
       mutable std::vector<PointLocation> point_cache;
+
+      /** What boundary_force() needs of a boundary, found on its first call. */
+      struct BoundaryForceData
+      {
+        bool                                                    initialised = false;
+        std::array<std::unordered_set<types::global_dof_index>, dim> dofs; ///< per component
+        std::set<unsigned int> cells; ///< active_cell_index of owned cells holding them
+      };
+      mutable std::map<types::boundary_id, BoundaryForceData> boundary_force_data;
     };
   } // namespace fluid
 } // namespace ifem
