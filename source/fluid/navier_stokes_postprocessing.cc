@@ -137,26 +137,15 @@ namespace ifem
       const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0, dim), dim + 1);
       const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
 
-      VectorTools::integrate_difference(mapping,
-                                        dof_handler,
-                                        solution(),
-                                        exact_solution,
-                                        cellwise,
-                                        quadrature,
-                                        VectorTools::L2_norm,
-                                        &velocity_mask);
-      const double u_l2 =
-        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
-      VectorTools::integrate_difference(mapping,
-                                        dof_handler,
-                                        solution(),
-                                        exact_solution,
-                                        cellwise,
-                                        quadrature,
-                                        VectorTools::H1_seminorm,
-                                        &velocity_mask);
-      const double u_h1 =
-        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::H1_seminorm);
+      const auto error = [&](const TrilinosWrappers::MPI::Vector &v,
+                             const VectorTools::NormType          norm,
+                             const ComponentSelectFunction<dim>  &mask) {
+        VectorTools::integrate_difference(
+          mapping, dof_handler, v, exact_solution, cellwise, quadrature, norm, &mask);
+        return VectorTools::compute_global_error(triangulation, cellwise, norm);
+      };
+      const double u_l2 = error(solution(), VectorTools::L2_norm, velocity_mask);
+      const double u_h1 = error(solution(), VectorTools::H1_seminorm, velocity_mask);
 
       // with a pinned pressure, compare with the exact pressure shifted to mean 0
       double exact_mean = 0;
@@ -190,16 +179,7 @@ namespace ifem
                                                     locally_relevant_dofs,
                                                     mpi_communicator);
       shifted_ghosted = shifted;
-      VectorTools::integrate_difference(mapping,
-                                        dof_handler,
-                                        shifted_ghosted,
-                                        exact_solution,
-                                        cellwise,
-                                        quadrature,
-                                        VectorTools::L2_norm,
-                                        &pressure_mask);
-      const double p_l2 =
-        VectorTools::compute_global_error(triangulation, cellwise, VectorTools::L2_norm);
+      const double p_l2 = error(shifted_ghosted, VectorTools::L2_norm, pressure_mask);
       return {{u_l2, u_h1, p_l2}};
     }
 
