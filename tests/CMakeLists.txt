@@ -93,5 +93,6 @@ ifem_add_prm_test(NAME bad_mesh_file EXIT 1 DEBUG)
 ifem_add_prm_test(NAME unstable_imex_stops EXIT 2 DEBUG)
 ifem_add_prm_test(NAME gmsh_mesh ABS 1e-8 DEBUG)
 ifem_add_prm_test(NAME bad_wrong_type EXIT 1 DEBUG)
+ifem_add_prm_test(NAME bad_expression EXIT 1 DEBUG)
 # --- MPI: a transient run on 2 ranks gives the serial numbers -----------------------------
 ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)

@@ -77,11 +77,9 @@ namespace ifem
           }
         catch (const ExceptionBase &e)
           {
-            std::ostringstream info;
-            e.print_info(info);
             throw InputError(section + "/Generator: cannot make a " + std::to_string(dim) +
                              "d grid with generator '" + generator + "' and arguments '" +
-                             arguments + "': " + info.str());
+                             arguments + "': " + one_line_message(e));
           }
         catch (const std::exception &e)
           {

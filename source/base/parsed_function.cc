@@ -46,10 +46,8 @@ namespace ifem
       }
     catch (const ExceptionBase &e)
       {
-        std::ostringstream info;
-        e.print_info(info);
         throw InputError(entry + ": cannot parse '" + expressions + "' as functions of (" +
-                         space_time_variables<dim>() + "): " + Utilities::trim(info.str()));
+                         space_time_variables<dim>() + "): " + one_line_message(e));
       }
     catch (const std::exception &e)
       {

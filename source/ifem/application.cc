@@ -67,18 +67,6 @@ namespace ifem
       return text.str();
     }
 
-    std::string
-    deal_ii_message(const ExceptionBase &e)
-    {
-      std::ostringstream info;
-      e.print_info(info);
-      // deal.II spreads its messages over several indented lines: make them one line
-      std::string        text, word;
-      std::istringstream words(info.str());
-      while (words >> word)
-        text += (text.empty() ? "" : " ") + word;
-      return text;
-    }
   } // namespace
 
 
@@ -158,7 +146,7 @@ namespace ifem
           }
         catch (const ExceptionBase &e)
           {
-            throw InputError(deal_ii_message(e));
+            throw InputError(one_line_message(e));
           }
 
         SceneParameters scene;

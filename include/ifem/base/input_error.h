@@ -3,8 +3,20 @@
 #include <stdexcept>
 #include <string>
 
+namespace dealii
+{
+  class ExceptionBase;
+}
+
 namespace ifem
 {
+  /**
+   * The additional information of a deal.II exception (what ParameterHandler, GridGenerator
+   * or FunctionParser say went wrong) on one line, for an InputError message.
+   */
+  std::string
+  one_line_message(const dealii::ExceptionBase &e);
+
   /**
    * The error a user can fix: a bad parameter value, a missing file, a boundary id the mesh
    * does not have. The application prints its message (which names the offending entry) and
