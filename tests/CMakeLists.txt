@@ -9,6 +9,11 @@
 # (name.mpirun=n.output for an MPI variant, when that file exists). With DEBUG, and when the
 # build has IFEM_DEBUG_TESTS=ON, the same test runs a second time as name.debug with
 # ifem_debug (deal.II's assertions on) against the same .output.
+#
+#   ifem_add_unit_test(NAME name [ABS a] [REL r] [DEBUG])
+#
+# builds the program name.cc against the library, runs it and compares what it prints with
+# name.output in the same way (with DEBUG also against the debug library, as name.debug).
 
 find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
@@ -66,6 +71,47 @@ function(ifem_add_prm_test)
   endforeach()
 endfunction()
 
+function(ifem_add_unit_test)
+  cmake_parse_arguments(T "DEBUG" "NAME;ABS;REL" "" ${ARGN})
+  if(NOT T_ABS)
+    set(T_ABS 1e-10)
+  endif()
+  if(NOT T_REL)
+    set(T_REL 1e-6)
+  endif()
+  set(_variants release)
+  if(T_DEBUG AND IFEM_DEBUG_TESTS)
+    list(APPEND _variants debug)
+  endif()
+  foreach(_variant ${_variants})
+    if(_variant STREQUAL "release")
+      set(_exe test_${T_NAME})
+      set(_name ${T_NAME})
+      add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
+      target_link_libraries(${_exe} ifem_lib)
+      deal_ii_setup_target(${_exe})
+    else()
+      set(_exe test_${T_NAME}.g)
+      set(_name ${T_NAME}.debug)
+      add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
+      target_link_libraries(${_exe} ifem_lib_debug)
+      deal_ii_setup_target(${_exe} DEBUG)
+    endif()
+    add_test(NAME ${_name}
+      COMMAND ${CMAKE_COMMAND}
+        -DIFEM=$<TARGET_FILE:${_exe}>
+        -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.output
+        -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+        -DNPROC=0
+        -DEXIT=0
+        -DABS=${T_ABS}
+        -DREL=${T_REL}
+        -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_test.cmake)
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 600)
+  endforeach()
+endfunction()
+
 # --- fluid: exact solutions (errors printed to 4 digits; rates to 2) ----------------------
 ifem_add_prm_test(NAME kovasznay_convergence REL 1e-3 DEBUG)
 # --- fluid: DFG 2D-1 on a coarse mesh, serial, 2 ranks, and the iterative solver --------
@@ -96,3 +142,9 @@ ifem_add_prm_test(NAME bad_wrong_type EXIT 1 DEBUG)
 ifem_add_prm_test(NAME bad_expression EXIT 1 DEBUG)
 # --- MPI: a transient run on 2 ranks gives the serial numbers -----------------------------
 ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)
+
+# --- solid: every material (P(I) = 0, AD tangent against a central difference, frame
+# indifference, small-strain limit, nu = 0.5 errors). The error figures are compared with an
+# absolute tolerance of 1e-6: the test fails when one of them exceeds 1e-6. The small-strain
+# difference is printed divided by the strain (it is O(strain): a number of order 1).
+ifem_add_unit_test(NAME materials ABS 1e-6 REL 1e-6 DEBUG)

@@ -1,13 +1,17 @@
-# Runs one ifem .prm test (see tests/CMakeLists.txt) and compares its output.
+# Runs one test (see tests/CMakeLists.txt) and compares its output: `ifem --no-timing
+# name.prm` when PRM is given, otherwise the unit-test program IFEM alone.
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
-get_filename_component(_prm_name ${PRM} NAME)
-# run on a copy, so that messages name the file without a machine-dependent path;
-# @SOURCE_DIR@ in a test's .prm is the tests folder (for mesh files)
-get_filename_component(SOURCE_DIR ${PRM} DIRECTORY)
-configure_file(${PRM} ${WORKDIR}/${_prm_name} @ONLY)
-
-set(_command ${IFEM} --no-timing ${_prm_name})
+if(PRM)
+  get_filename_component(_prm_name ${PRM} NAME)
+  # run on a copy, so that messages name the file without a machine-dependent path;
+  # @SOURCE_DIR@ in a test's .prm is the tests folder (for mesh files)
+  get_filename_component(SOURCE_DIR ${PRM} DIRECTORY)
+  configure_file(${PRM} ${WORKDIR}/${_prm_name} @ONLY)
+  set(_command ${IFEM} --no-timing ${_prm_name})
+else()
+  set(_command ${IFEM})
+endif()
 if(NOT NPROC EQUAL 0)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
@@ -23,7 +27,7 @@ execute_process(COMMAND ${_command}
 
 file(READ ${WORKDIR}/output _output)
 if(NOT "${_status}" STREQUAL "${EXIT}")
-  message(FATAL_ERROR "ifem exited with status ${_status}, expected ${EXIT}. Output:\n${_output}")
+  message(FATAL_ERROR "${IFEM} exited with status ${_status}, expected ${EXIT}. Output:\n${_output}")
 endif()
 
 execute_process(COMMAND ${NUMDIFF} -a ${ABS} -r ${REL} -s " \t\n=,:;<>[](){}^"

@@ -1,0 +1,60 @@
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <ifem/solid/materials/hooke.h>
+#include <ifem/solid/materials/law_material.templates.h>
+
+namespace ifem
+{
+  namespace solid
+  {
+    namespace
+    {
+      /**
+       * The rotation R of the polar decomposition F = R U (det F > 0), by Higham's Newton
+       * iteration R <- (R + R^{-T}) / 2, which converges quadratically and can be
+       * differentiated through (it is made of products and inverses only).
+       */
+      template <typename Number>
+      Tensor<2, 3, Number>
+      polar_rotation(const Tensor<2, 3, Number> &F)
+      {
+        Tensor<2, 3, Number> R = F;
+        for (unsigned int it = 0; it < 50; ++it)
+          {
+            const Tensor<2, 3, Number> next   = 0.5 * (R + transpose(invert(R)));
+            double                     change = 0;
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int j = 0; j < 3; ++j)
+                change =
+                  std::max(change,
+                           std::abs(Sacado::ScalarValue<Number>::eval(next[i][j] - R[i][j])));
+            R = next;
+            if (change < 1e-15)
+              break;
+          }
+        return R;
+      }
+    } // namespace
+
+
+
+    template <typename Number>
+    Tensor<2, 3, Number>
+    Hooke::first_piola_kirchhoff(const Tensor<2, 3, Number> &F) const
+    {
+      const Tensor<2, 3>         I         = unit_symmetric_tensor<3>();
+      const Tensor<2, 3, Number> E         = 0.5 * (transpose(F) * F - I);
+      const Number               a         = lambda * trace(E);
+      Tensor<2, 3, Number>       sigma_hat = a * I + (2. * mu) * E;
+      if (plane_stress)
+        sigma_hat[2][2] = 0;
+      const Tensor<2, 3, Number> R     = polar_rotation(F);
+      const Tensor<2, 3, Number> sigma = R * sigma_hat * transpose(R);
+      const Number               J     = determinant(F);
+      return J * sigma * transpose(invert(F));
+    }
+
+    template class LawMaterial<2, Hooke>;
+    template class LawMaterial<3, Hooke>;
+  } // namespace solid
+} // namespace ifem
