@@ -1,8 +1,10 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
 
 #include <ifem/base/grid_description.h>
 #include <ifem/base/input_error.h>
+#include <ifem/base/parsed_function.h>
 
 #include <fstream>
 
@@ -35,6 +37,13 @@ namespace ifem
                       std::to_string(default_refinements),
                       Patterns::Integer(0, 12),
                       "Number of global refinements of the coarse mesh.");
+    prm.declare_entry("Vertex transformation",
+                      "",
+                      Patterns::Anything(),
+                      "Moves every vertex after the refinement: dim expressions of x, y "
+                      "(, z) separated by ';', the new coordinates (e.g. 'x; y^2' grades a "
+                      "mesh towards y = 0). Empty: none. Edges stay straight (or follow the "
+                      "generator's manifold).");
   }
 
 
@@ -42,10 +51,11 @@ namespace ifem
   void
   GridDescription::parse_parameters(ParameterHandler &prm)
   {
-    generator           = prm.get("Generator");
-    arguments           = prm.get("Arguments");
-    mesh_file           = prm.get("Mesh file");
-    initial_refinements = prm.get_integer("Initial global refinements");
+    generator             = prm.get("Generator");
+    arguments             = prm.get("Arguments");
+    mesh_file             = prm.get("Mesh file");
+    initial_refinements   = prm.get_integer("Initial global refinements");
+    vertex_transformation = prm.get("Vertex transformation");
   }
 
 
@@ -91,6 +101,21 @@ namespace ifem
     IFEM_CHECK_INPUT(tria.n_active_cells() > 0,
                      section + ": the grid description produced no cells");
     tria.refine_global(initial_refinements);
+    if (!vertex_transformation.empty())
+      {
+        const auto map = make_parsed_function<dim>(vertex_transformation,
+                                                   dim,
+                                                   {},
+                                                   section + "/Vertex transformation");
+        GridTools::transform(
+          [&](const Point<dim> &p) {
+            Point<dim> q;
+            for (unsigned int d = 0; d < dim; ++d)
+              q[d] = map->value(p, d);
+            return q;
+          },
+          tria);
+      }
   }
 
 

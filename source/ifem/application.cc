@@ -11,6 +11,9 @@
 #include <ifem/ifem/fluid_scene.h>
 #include <ifem/ifem/run_options.h>
 #include <ifem/ifem/scene_parameters.h>
+#include <ifem/ifem/solid_scene.h>
+#include <ifem/solid/materials/material_parameters.h>
+#include <ifem/solid/solid_parameters.h>
 
 #include <filesystem>
 #include <fstream>
@@ -44,6 +47,14 @@ namespace ifem
       fluid::FluidParameters::declare_parameters(prm);
       fluid::BoundaryConditions<2>::declare_parameters(prm);
       fluid::FlowFunctionals<2>::declare_parameters(prm);
+      prm.enter_subsection("Solid grid");
+      GridDescription::declare_parameters(prm,
+                                          "subdivided_hyper_rectangle",
+                                          "8, 2 : 0, 0 : 1, 0.25 : true",
+                                          0);
+      prm.leave_subsection();
+      solid::MaterialParameters::declare_parameters(prm);
+      solid::SolidParameters::declare_parameters(prm);
     }
 
     /** "A/B/entry=value" as parameter-file text. */
@@ -174,16 +185,17 @@ namespace ifem
         output_error = Utilities::MPI::broadcast(MPI_COMM_WORLD, output_error, 0);
         IFEM_CHECK_INPUT(output_error.empty(), output_error);
 
-        if (scene.dimension == 2)
+        if (scene.kind == "solid")
           {
-            FluidScene<2> s(prm, scene, options);
-            s.run();
+            if (scene.dimension == 2)
+              SolidScene<2>(prm, scene, options).run();
+            else
+              SolidScene<3>(prm, scene, options).run();
           }
+        else if (scene.dimension == 2)
+          FluidScene<2>(prm, scene, options).run();
         else
-          {
-            FluidScene<3> s(prm, scene, options);
-            s.run();
-          }
+          FluidScene<3>(prm, scene, options).run();
       }
     catch (const InputError &e)
       {

@@ -11,8 +11,10 @@ namespace ifem
       prm.declare_entry("Dimension", "2", Patterns::Integer(2, 3), "Space dimension, 2 or 3.");
       prm.declare_entry("Kind",
                         "fluid",
-                        Patterns::Selection("fluid"),
-                        "What the scene builds and solves. fluid: Navier-Stokes alone.");
+                        Patterns::Selection("fluid|solid"),
+                        "What the scene builds and solves. fluid: Navier-Stokes alone on "
+                        "the Fluid grid; solid: the Lagrangian solid alone on the Solid grid "
+                        "(static or dynamic, for verification).");
     }
     prm.leave_subsection();
 

@@ -43,5 +43,6 @@ namespace ifem
     std::string  arguments;
     std::string  mesh_file;
     unsigned int initial_refinements = 0;
+    std::string  vertex_transformation; ///< dim expressions of x, y, z; empty: none
   };
 } // namespace ifem
