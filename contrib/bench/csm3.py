@@ -5,7 +5,7 @@ u_x = -14.305e-3 +- 14.305e-3 [1.0995], u_y = -63.607e-3 +- 65.160e-3 [1.0995].
 
 Mean and amplitude are (max + min)/2 and (max - min)/2 over the last full period (between
 the last two maxima of u_y); the frequency is the inverse of the mean period between
-successive maxima after the first one.
+successive maxima of the swing (those above mean + amplitude/2) after the first one.
 
 Usage: contrib/bench/csm3.py [output/csm3/solid_points.csv]
 """
@@ -42,7 +42,19 @@ for name, values in (("u_x", ux), ("u_y", uy)):
     window = [v for ti, v in zip(t, values) if t0 <= ti <= t1]
     mean = 0.5 * (max(window) + min(window))
     amplitude = 0.5 * (max(window) - min(window))
-    peaks = maxima(values)[1:]
+    # the swing's maxima only (not the ripples of higher modes), after the first one
+    # (u_x has a double maximum near the top of each swing: maxima closer than half the
+    # swing period of u_y are one)
+    half_period = 0.5 * (t1 - t0)
+    peaks = []
+    for p in maxima(values):
+        if p[1] <= mean + 0.5 * amplitude:
+            continue
+        if peaks and p[0] - peaks[-1][0] < half_period:
+            peaks[-1] = max(peaks[-1], p, key=lambda q: q[1])
+        else:
+            peaks.append(p)
+    peaks = peaks[1:]
     frequency = (len(peaks) - 1) / (peaks[-1][0] - peaks[0][0])
     m, a, f = reference[name]
     print("%-4s %12.5e %12.5e %10.2e %12.5e %12.5e %10.2e %10.5f %10.2e" % (

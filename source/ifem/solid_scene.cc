@@ -201,7 +201,7 @@ namespace ifem
                     (step % scene.output_interval == 0 || step == n_steps))
                   write_vtu(solid.time);
               }
-            pcout << "  final time " << solid.time << "\n";
+            pcout << "  final time " << std::setprecision(6) << solid.time << "\n";
           }
       }
     catch (const RunAborted &)
