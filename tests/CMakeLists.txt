@@ -160,3 +160,7 @@ ifem_add_prm_test(NAME csm3_short NPROC 2 REL 1e-6)
 # --- solid: bad input (exit 1) and an inverted element (exit 2, last good state written)
 ifem_add_prm_test(NAME bad_solid_poisson_half EXIT 1 DEBUG)
 ifem_add_prm_test(NAME solid_inverted_stops EXIT 2 DEBUG)
+# --- coupling: kernels on fixed meshes (reproduction, Peskin sums, adjointness, rates,
+# errors); error figures printed with 1 digit and compared with ABS 1e-12 (each must stay
+# below 1e-12); the interpolation errors to 3 digits (REL 1e-3)
+ifem_add_unit_test(NAME coupling_kernels ABS 1e-12 REL 1e-3)

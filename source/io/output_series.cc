@@ -21,7 +21,7 @@ namespace ifem
 
     template <int dim, int spacedim>
     std::string
-    OutputSeries::write(const DataOut<dim, spacedim> &data_out, const double time)
+    OutputSeries::write(const DataOutInterface<dim, spacedim> &data_out, const double time)
     {
       const std::string pvtu =
         data_out.write_vtu_with_pvtu_record(directory, name, records.size(), comm, 4, 0);
@@ -37,12 +37,16 @@ namespace ifem
 
 
     template std::string
-    OutputSeries::write(const DataOut<2, 2> &, const double);
+    OutputSeries::write(const DataOutInterface<2, 2> &, const double);
     template std::string
-    OutputSeries::write(const DataOut<3, 3> &, const double);
+    OutputSeries::write(const DataOutInterface<3, 3> &, const double);
     template std::string
-    OutputSeries::write(const DataOut<1, 2> &, const double);
+    OutputSeries::write(const DataOutInterface<1, 2> &, const double);
     template std::string
-    OutputSeries::write(const DataOut<2, 3> &, const double);
+    OutputSeries::write(const DataOutInterface<2, 3> &, const double);
+    template std::string
+    OutputSeries::write(const DataOutInterface<0, 2> &, const double);
+    template std::string
+    OutputSeries::write(const DataOutInterface<0, 3> &, const double);
   } // namespace io
 } // namespace ifem

@@ -25,10 +25,13 @@ namespace ifem
     public:
       OutputSeries(const std::string &directory, const std::string &name, MPI_Comm comm);
 
-      /** Writes the patches of @p data_out (already built) for @p time. */
+      /**
+       * Writes the patches of @p data_out (already built: a DataOut of the fluid or the
+       * solid, or a Particles::DataOut) for @p time.
+       */
       template <int dim, int spacedim = dim>
       std::string
-      write(const DataOut<dim, spacedim> &data_out, const double time);
+      write(const DataOutInterface<dim, spacedim> &data_out, const double time);
 
       /** The number of records written. */
       unsigned int

@@ -1,0 +1,141 @@
+#pragma once
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/mapping.h>
+
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/particles/particle_handler.h>
+
+#include <ifem/coupling/fluid_nodes.h>
+#include <ifem/coupling/kernel.h>
+#include <ifem/io/output_series.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    /**
+     * The coupling between the solid points and the fluid velocity nodes: the sparse map
+     * Phi (one row per solid point, phi_J(x_I) for the fluid nodes J in its kernel's
+     * support) and its two uses,
+     *
+     *   interpolate: v_I = sum_J phi_J(x_I) v_J        (Eq. 21, fluid -> solid)
+     *   spread:      b_J += sum_I phi_J(x_I) F_I       (Eq. 22, solid -> fluid right-hand side)
+     *
+     * which are exact transposes of each other, so that sum_I F_I . v_I = b . v.
+     *
+     * The solid points are the particles of a Particles::ParticleHandler on the fluid
+     * triangulation (particle id = index of the solid point); each rank owns the particles
+     * in its cells, computes their rows of Phi, and the interpolated values are summed over
+     * the ranks, since the solid is replicated. What does not change with the solid's motion
+     * (the node table, the per-cell candidate lists, the nodal weights) is computed once, in
+     * the constructor; move() only re-sorts the particles and evaluates their weights.
+     */
+    template <int dim>
+    class CouplingOperator
+    {
+    public:
+      /**
+       * @p dof_handler is the fluid's (velocity: components 0 ... dim-1), @p mapping its
+       * mapping; both must outlive this object.
+       */
+      CouplingOperator(const DoFHandler<dim>       &dof_handler,
+                       const Mapping<dim>          &mapping,
+                       std::unique_ptr<Kernel<dim>> kernel);
+
+      /**
+       * Inserts the solid points (the same list on every rank) as particles and builds Phi.
+       * A point outside the fluid domain stops the run naming the point and its position.
+       */
+      void
+      reinit(const std::vector<Point<dim>> &points);
+
+      /** Moves the particles to @p points (same order as in reinit()) and rebuilds Phi. */
+      void
+      move(const std::vector<Point<dim>> &points);
+
+      /**
+       * Eq. 21: @p solid_values[dim I + c] = sum_J phi_J(x_I) v[dof(J, c)], the same full
+       * vector on every rank. @p fluid is a fluid vector without ghost entries.
+       */
+      void
+      interpolate(const TrilinosWrappers::MPI::Vector &fluid,
+                  Vector<double>                      &solid_values) const;
+
+      /**
+       * Eq. 22: adds sum_I phi_J(x_I) @p solid_forces[dim I + c] to @p fluid_rhs[dof(J, c)]
+       * (a fluid vector without ghost entries). @p solid_forces is the same on every rank.
+       */
+      void
+      spread(const Vector<double>          &solid_forces,
+             TrilinosWrappers::MPI::Vector &fluid_rhs) const;
+
+      unsigned int
+      n_points() const
+      {
+        return n_solid_points;
+      }
+
+      /** max over rows of |sum_J phi_J(x_I) - 1| (over all ranks). */
+      double
+      max_row_sum_error() const;
+
+      /** The number of (point, node) pairs in Phi over all ranks. */
+      std::size_t
+      n_nonzeros() const;
+
+      /**
+       * Writes the particles with @p velocity and @p force (dim values per point, full
+       * vectors) as a record of @p series at @p time.
+       */
+      void
+      write_particles(io::OutputSeries     &series,
+                      const double          time,
+                      const Vector<double> &velocity,
+                      const Vector<double> &force);
+
+      const Kernel<dim> &
+      get_kernel() const
+      {
+        return *kernel;
+      }
+      const FluidNodes<dim> &
+      get_nodes() const
+      {
+        return nodes;
+      }
+
+    private:
+      void
+      build_map();
+      /** Stops the run if a particle was lost, naming it. */
+      void
+      check_all_particles_found(const std::vector<Point<dim>> &points);
+
+      const DoFHandler<dim>                     &dof_handler;
+      const Mapping<dim>                        &mapping;
+      MPI_Comm                                   communicator;
+      std::unique_ptr<Kernel<dim>>               kernel;
+      FluidNodes<dim>                            nodes;
+      Particles::ParticleHandler<dim>            particles;
+      std::vector<std::vector<BoundingBox<dim>>> global_boxes;
+      unsigned int                               n_solid_points = 0;
+      std::vector<unsigned int>                  lost;
+
+      // Phi in compressed rows: the local particles' ids and their (node, weight) pairs
+      std::vector<unsigned int>                    row_ids;
+      std::vector<std::size_t>                     row_offsets;
+      std::vector<std::pair<unsigned int, double>> entries;
+
+      mutable TrilinosWrappers::MPI::Vector ghosted;  ///< reads the nodes' velocities
+      mutable TrilinosWrappers::MPI::Vector writable; ///< collects the spread forces
+    };
+  } // namespace coupling
+} // namespace ifem

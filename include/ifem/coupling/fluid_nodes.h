@@ -1,0 +1,84 @@
+#pragma once
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/point.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/mapping.h>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace ifem
+{
+  using namespace dealii;
+
+  namespace coupling
+  {
+    /**
+     * The fluid velocity nodes a rank needs for the coupling: the support points of the
+     * velocity element (components 0 ... dim-1 of the fluid's FESystem), each with its
+     * position x_J, its weight dV_J (the lumped velocity mass, integral of N_J) and its dim
+     * DoF indices; and, for each locally owned fluid cell, the list of nodes a kernel
+     * centred at a point of that cell can reach.
+     *
+     * Built once (the fluid mesh is fixed): the rank's own nodes, plus the nodes of other
+     * ranks within reach of its cells (exchanged at setup), so that the kernel support may
+     * extend beyond the ghost layer. relevant_dofs() is the index set a ghosted fluid vector
+     * needs to read (or, writable, to write) every DoF of those nodes.
+     */
+    template <int dim>
+    class FluidNodes
+    {
+    public:
+      /**
+       * @p reach(cell) is the half-width, per direction, of the kernel support of a point
+       * in the locally owned @p cell; it also sets which nodes of other ranks are imported.
+       */
+      FluidNodes(const DoFHandler<dim>                                      &dof_handler,
+                 const Mapping<dim>                                         &mapping,
+                 const std::function<Tensor<1, dim>(
+                   const typename DoFHandler<dim>::active_cell_iterator &)> &reach);
+
+      unsigned int
+      size() const
+      {
+        return positions.size();
+      }
+
+      /** The nodes a point in the locally owned cell with active index @p c may reach. */
+      ArrayView<const unsigned int>
+      candidates(const unsigned int c) const
+      {
+        return {cell_nodes.data() + cell_offsets[c], cell_offsets[c + 1] - cell_offsets[c]};
+      }
+
+      /** For the cell with active index @p c: its own velocity nodes, by base index. */
+      ArrayView<const unsigned int>
+      own_nodes(const unsigned int c) const
+      {
+        return {own_cell_nodes.data() + c * nodes_per_cell, nodes_per_cell};
+      }
+
+      const IndexSet &
+      relevant_dofs() const
+      {
+        return relevant;
+      }
+
+      std::vector<Point<dim>>                               positions;
+      std::vector<double>                                   weights; ///< dV_J
+      std::vector<std::array<types::global_dof_index, dim>> dofs;
+
+    private:
+      IndexSet                  relevant;
+      std::vector<unsigned int> cell_offsets;
+      std::vector<unsigned int> cell_nodes;
+      unsigned int              nodes_per_cell = 0;
+      std::vector<unsigned int> own_cell_nodes;
+    };
+  } // namespace coupling
+} // namespace ifem

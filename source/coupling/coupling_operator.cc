@@ -1,0 +1,287 @@
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/particles/data_out.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/coupling/coupling_operator.h>
+
+#include <set>
+#include <sstream>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    namespace
+    {
+      /** Throws RunAborted on every rank if @p message is non-empty on any. */
+      void
+      stop_if_any(const MPI_Comm comm, const std::string &message)
+      {
+        for (const auto &m : Utilities::MPI::all_gather(comm, message))
+          if (!m.empty())
+            throw RunAborted(m);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    CouplingOperator<dim>::CouplingOperator(const DoFHandler<dim>       &dof_handler,
+                                            const Mapping<dim>          &mapping,
+                                            std::unique_ptr<Kernel<dim>> kernel_)
+      : dof_handler(dof_handler)
+      , mapping(mapping)
+      , communicator(dof_handler.get_communicator())
+      , kernel(std::move(kernel_))
+      , nodes((kernel->check_mesh(dof_handler), dof_handler),
+              mapping,
+              [this](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+                return kernel->reach(cell);
+              })
+      , particles(dof_handler.get_triangulation(), mapping, 2 * dim)
+    {
+      kernel->check_nodes(nodes);
+      const auto local_boxes = GridTools::compute_mesh_predicate_bounding_box(
+        dof_handler.get_triangulation(),
+        std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
+          [](const auto &cell) { return cell->is_locally_owned(); }),
+        1,
+        true,
+        16);
+      global_boxes          = Utilities::MPI::all_gather(communicator, local_boxes);
+      const IndexSet &owned = dof_handler.locally_owned_dofs();
+      ghosted.reinit(owned, nodes.relevant_dofs(), communicator);
+      writable.reinit(owned, nodes.relevant_dofs(), communicator, true);
+      particles.signals.particle_lost.connect(
+        [this](const typename Particles::ParticleIterator<dim> &particle,
+               const typename Triangulation<dim>::active_cell_iterator &) {
+          lost.push_back(particle->get_id());
+        });
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::check_all_particles_found(const std::vector<Point<dim>> &points)
+    {
+      if (particles.n_global_particles() == points.size())
+        return;
+      std::vector<unsigned int> local_ids;
+      for (const auto &p : particles)
+        local_ids.push_back(p.get_id());
+      std::set<unsigned int> found;
+      for (const auto &ids : Utilities::MPI::all_gather(communicator, local_ids))
+        found.insert(ids.begin(), ids.end());
+      for (unsigned int i = 0; i < points.size(); ++i)
+        if (!found.count(i))
+          {
+            std::ostringstream message;
+            message << "solid point " << i << " at (" << points[i]
+                    << ") is outside the fluid domain (the solid must stay immersed)";
+            throw RunAborted(message.str());
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::reinit(const std::vector<Point<dim>> &points)
+    {
+      n_solid_points = points.size();
+      particles.clear();
+      const bool              root = Utilities::MPI::this_mpi_process(communicator) == 0;
+      std::vector<Point<dim>> positions;
+      std::vector<types::particle_index> ids;
+      if (root)
+        {
+          positions = points;
+          for (unsigned int i = 0; i < points.size(); ++i)
+            ids.push_back(i);
+        }
+      particles.insert_global_particles(positions, global_boxes, {}, ids);
+      check_all_particles_found(points);
+      build_map();
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::move(const std::vector<Point<dim>> &points)
+    {
+      AssertDimension(points.size(), n_solid_points);
+      for (auto &p : particles)
+        p.set_location(points[p.get_id()]);
+      lost.clear();
+      particles.sort_particles_into_subdomains_and_cells();
+      // a particle that moved beyond this rank's ghost layer in one step is found again
+      // by a global search
+      if (particles.n_global_particles() < n_solid_points)
+        {
+          std::set<unsigned int> all_lost;
+          for (const auto &l : Utilities::MPI::all_gather(communicator, lost))
+            all_lost.insert(l.begin(), l.end());
+          std::vector<Point<dim>>            positions;
+          std::vector<types::particle_index> ids;
+          if (Utilities::MPI::this_mpi_process(communicator) == 0)
+            for (const auto i : all_lost)
+              {
+                positions.push_back(points[i]);
+                ids.push_back(i);
+              }
+          particles.insert_global_particles(positions, global_boxes, {}, ids);
+          check_all_particles_found(points);
+        }
+      build_map();
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::build_map()
+    {
+      row_ids.clear();
+      row_offsets.assign(1, 0);
+      entries.clear();
+      std::string error;
+      const auto &tria = dof_handler.get_triangulation();
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned() && particles.n_particles_in_cell(cell) > 0 &&
+            error.empty())
+          {
+            const typename DoFHandler<dim>::active_cell_iterator dof_cell(&tria,
+                                                                          cell->level(),
+                                                                          cell->index(),
+                                                                          &dof_handler);
+            for (const auto &p : particles.particles_in_cell(cell))
+              {
+                PointInCell<dim> point{p.get_location(),
+                                       p.get_reference_location(),
+                                       dof_cell,
+                                       static_cast<unsigned int>(p.get_id())};
+                try
+                  {
+                    kernel->weights(point, nodes, entries);
+                  }
+                catch (const RunAborted &e)
+                  {
+                    error = e.what();
+                    break;
+                  }
+                row_ids.push_back(point.id);
+                row_offsets.push_back(entries.size());
+              }
+          }
+      stop_if_any(communicator, error);
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::interpolate(const TrilinosWrappers::MPI::Vector &fluid,
+                                       Vector<double>                      &solid_values) const
+    {
+      ghosted = fluid;
+      solid_values.reinit(dim * n_solid_points);
+      for (unsigned int r = 0; r < row_ids.size(); ++r)
+        for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
+          {
+            const auto &[J, phi] = entries[k];
+            for (unsigned int c = 0; c < dim; ++c)
+              solid_values[dim * row_ids[r] + c] += phi * ghosted[nodes.dofs[J][c]];
+          }
+      if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+        Utilities::MPI::sum(ArrayView<const double>(solid_values.begin(), solid_values.size()),
+                            communicator,
+                            make_array_view(solid_values));
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::spread(const Vector<double>          &solid_forces,
+                                  TrilinosWrappers::MPI::Vector &fluid_rhs) const
+    {
+      AssertDimension(solid_forces.size(), dim * n_solid_points);
+      writable = 0;
+      for (unsigned int r = 0; r < row_ids.size(); ++r)
+        for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
+          {
+            const auto &[J, phi] = entries[k];
+            for (unsigned int c = 0; c < dim; ++c)
+              writable[nodes.dofs[J][c]] += phi * solid_forces[dim * row_ids[r] + c];
+          }
+      writable.compress(VectorOperation::add);
+      fluid_rhs += writable;
+    }
+
+
+
+    template <int dim>
+    double
+    CouplingOperator<dim>::max_row_sum_error() const
+    {
+      double error = 0;
+      for (unsigned int r = 0; r < row_ids.size(); ++r)
+        {
+          double sum = 0;
+          for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
+            sum += entries[k].second;
+          error = std::max(error, std::abs(sum - 1));
+        }
+      return Utilities::MPI::max(error, communicator);
+    }
+
+
+
+    template <int dim>
+    std::size_t
+    CouplingOperator<dim>::n_nonzeros() const
+    {
+      return Utilities::MPI::sum(entries.size(), communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::write_particles(io::OutputSeries     &series,
+                                           const double          time,
+                                           const Vector<double> &velocity,
+                                           const Vector<double> &force)
+    {
+      for (auto &p : particles)
+        {
+          const auto id         = p.get_id();
+          auto       properties = p.get_properties();
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              properties[c]       = velocity.size() ? velocity[dim * id + c] : 0.;
+              properties[dim + c] = force.size() ? force[dim * id + c] : 0.;
+            }
+        }
+      Particles::DataOut<dim>  data_out;
+      std::vector<std::string> names(dim, "velocity");
+      names.insert(names.end(), dim, "force");
+      data_out.build_patches(
+        particles,
+        names,
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+          2 * dim, DataComponentInterpretation::component_is_part_of_vector));
+      series.write(data_out, time);
+    }
+
+
+
+    template class CouplingOperator<2>;
+    template class CouplingOperator<3>;
+  } // namespace coupling
+} // namespace ifem

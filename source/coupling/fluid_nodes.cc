@@ -1,0 +1,289 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/mpi.templates.h>
+
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <ifem/coupling/fluid_nodes.h>
+
+#include <map>
+#include <unordered_map>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    namespace
+    {
+      /** A box of the given half-widths around @p box. */
+      template <int dim>
+      BoundingBox<dim>
+      expanded(const BoundingBox<dim> &box, const Tensor<1, dim> &by)
+      {
+        Point<dim> lower = box.get_boundary_points().first,
+                   upper = box.get_boundary_points().second;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] -= by[d];
+            upper[d] += by[d];
+          }
+        return BoundingBox<dim>(std::make_pair(lower, upper));
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    FluidNodes<dim>::FluidNodes(
+      const DoFHandler<dim> &dof_handler,
+      const Mapping<dim>    &mapping,
+      const std::function<
+        Tensor<1, dim>(const typename DoFHandler<dim>::active_cell_iterator &)> &reach)
+    {
+      const auto     &fe       = dof_handler.get_fe();
+      const auto     &velocity = fe.base_element(0);
+      const MPI_Comm  comm     = dof_handler.get_communicator();
+      const IndexSet &owned    = dof_handler.locally_owned_dofs();
+      nodes_per_cell           = velocity.n_dofs_per_cell();
+      AssertThrow(fe.n_nonzero_components(0) == 1 && fe.element_multiplicity(0) >= dim,
+                  ExcMessage("the fluid element must start with dim scalar velocity "
+                             "components"));
+
+      // the lumped velocity mass: integral of N_J, on the component-0 DoF of each node
+      const IndexSet relevant_fluid = DoFTools::extract_locally_relevant_dofs(dof_handler);
+      TrilinosWrappers::MPI::Vector mass;
+      mass.reinit(owned, relevant_fluid, comm, true);
+      {
+        QGauss<dim>   quadrature(velocity.degree + 1);
+        FEValues<dim> fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+        std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fe_values.reinit(cell);
+              cell->get_dof_indices(cell_dofs);
+              for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                if (fe.system_to_component_index(i).first == 0)
+                  {
+                    double m = 0;
+                    for (unsigned int q = 0; q < quadrature.size(); ++q)
+                      m += fe_values.shape_value(i, q) * fe_values.JxW(q);
+                    mass[cell_dofs[i]] += m;
+                  }
+            }
+        mass.compress(VectorOperation::add);
+      }
+
+      // this rank's own nodes (component-0 DoF locally owned)
+      std::unordered_map<types::global_dof_index, unsigned int> node_of_dof;
+      FEValues<dim>                                             support(mapping,
+                            fe,
+                            Quadrature<dim>(velocity.get_unit_support_points()),
+                            update_quadrature_points);
+      std::vector<types::global_dof_index>                      cell_dofs(fe.n_dofs_per_cell());
+      Tensor<1, dim>                                            max_reach;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const Tensor<1, dim> r = reach(cell);
+            for (unsigned int d = 0; d < dim; ++d)
+              max_reach[d] = std::max(max_reach[d], r[d]);
+            support.reinit(cell);
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int i = 0; i < nodes_per_cell; ++i)
+              {
+                const auto dof0 = cell_dofs[fe.component_to_system_index(0, i)];
+                if (!owned.is_element(dof0) || node_of_dof.count(dof0))
+                  continue;
+                node_of_dof[dof0] = positions.size();
+                positions.push_back(support.quadrature_point(i));
+                weights.push_back(mass[dof0]);
+                std::array<types::global_dof_index, dim> node_dofs;
+                for (unsigned int c = 0; c < dim; ++c)
+                  node_dofs[c] = cell_dofs[fe.component_to_system_index(c, i)];
+                dofs.push_back(node_dofs);
+              }
+          }
+      for (unsigned int d = 0; d < dim; ++d)
+        max_reach[d] = Utilities::MPI::max(max_reach[d], comm);
+
+      // nodes of other ranks within reach of this rank's cells: every rank sends the nodes
+      // it owns inside the (expanded) bounding boxes of the others
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        {
+          const auto local_boxes = GridTools::compute_mesh_predicate_bounding_box(
+            dof_handler.get_triangulation(),
+            std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
+              [](const auto &cell) { return cell->is_locally_owned(); }),
+            1,
+            true,
+            16);
+          std::vector<BoundingBox<dim>> reach_boxes;
+          for (const auto &box : local_boxes)
+            reach_boxes.push_back(expanded(box, 1.25 * max_reach));
+          const auto         all_boxes = Utilities::MPI::all_gather(comm, reach_boxes);
+          const unsigned int me        = Utilities::MPI::this_mpi_process(comm);
+          std::map<unsigned int, std::vector<double>> send;
+          const unsigned int                          n_own = positions.size();
+          for (unsigned int rank = 0; rank < all_boxes.size(); ++rank)
+            if (rank != me)
+              for (unsigned int n = 0; n < n_own; ++n)
+                for (const auto &box : all_boxes[rank])
+                  if (box.point_inside(positions[n]))
+                    {
+                      auto &buffer = send[rank];
+                      for (unsigned int d = 0; d < dim; ++d)
+                        buffer.push_back(positions[n][d]);
+                      buffer.push_back(weights[n]);
+                      for (unsigned int c = 0; c < dim; ++c)
+                        buffer.push_back(dofs[n][c]);
+                      break;
+                    }
+          const auto received = Utilities::MPI::some_to_some(comm, send);
+          for (const auto &[rank, buffer] : received)
+            for (std::size_t k = 0; k < buffer.size(); k += 2 * dim + 1)
+              {
+                Point<dim> x;
+                for (unsigned int d = 0; d < dim; ++d)
+                  x[d] = buffer[k + d];
+                std::array<types::global_dof_index, dim> node_dofs;
+                for (unsigned int c = 0; c < dim; ++c)
+                  node_dofs[c] = static_cast<types::global_dof_index>(buffer[k + dim + 1 + c]);
+                node_of_dof[node_dofs[0]] = positions.size();
+                positions.push_back(x);
+                weights.push_back(buffer[k + dim]);
+                dofs.push_back(node_dofs);
+              }
+        }
+
+      relevant = owned;
+      {
+        std::vector<types::global_dof_index> all;
+        for (const auto &d : dofs)
+          for (const auto i : d)
+            all.push_back(i);
+        std::sort(all.begin(), all.end());
+        relevant.add_indices(all.begin(), all.end());
+        relevant.compress();
+      }
+
+      // buckets of nodes for the neighbour search
+      Point<dim> lower, upper;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          lower[d] = std::numeric_limits<double>::max();
+          upper[d] = -std::numeric_limits<double>::max();
+        }
+      for (const auto &x : positions)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] = std::min(lower[d], x[d]);
+            upper[d] = std::max(upper[d], x[d]);
+          }
+      std::array<unsigned int, dim> n_buckets;
+      std::array<double, dim>       bucket_size;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double extent = std::max(upper[d] - lower[d], 1e-300);
+          const double size   = max_reach[d] > 0 ? max_reach[d] : extent;
+          n_buckets[d]        = std::max(1u, std::min(1024u, unsigned(extent / size)));
+          bucket_size[d]      = extent / n_buckets[d];
+        }
+      auto bucket_of = [&](const Point<dim> &x, const unsigned int d) {
+        const int b = int(std::floor((x[d] - lower[d]) / bucket_size[d]));
+        return unsigned(std::max(0, std::min(int(n_buckets[d]) - 1, b)));
+      };
+      unsigned int total_buckets = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        total_buckets *= n_buckets[d];
+      std::vector<std::vector<unsigned int>> buckets(total_buckets);
+      auto flat = [&](const std::array<unsigned int, dim> &b) {
+        unsigned int index = 0;
+        for (int d = dim - 1; d >= 0; --d)
+          index = index * n_buckets[d] + b[d];
+        return index;
+      };
+      for (unsigned int n = 0; n < positions.size(); ++n)
+        {
+          std::array<unsigned int, dim> b;
+          for (unsigned int d = 0; d < dim; ++d)
+            b[d] = bucket_of(positions[n], d);
+          buckets[flat(b)].push_back(n);
+        }
+
+      // per locally owned cell: the nodes within reach of any point of the cell, and the
+      // cell's own nodes
+      const unsigned int n_cells = dof_handler.get_triangulation().n_active_cells();
+      cell_offsets.assign(n_cells + 1, 0);
+      own_cell_nodes.assign(n_cells * nodes_per_cell, numbers::invalid_unsigned_int);
+      std::vector<std::vector<unsigned int>> per_cell(n_cells);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int c = cell->active_cell_index();
+            support.reinit(cell);
+            cell->get_dof_indices(cell_dofs);
+            // the cell's extent from its nodes (a curved cell may bulge beyond its vertices)
+            Point<dim> lo = support.quadrature_point(0), hi = lo;
+            for (unsigned int i = 0; i < nodes_per_cell; ++i)
+              {
+                const auto it = node_of_dof.find(cell_dofs[fe.component_to_system_index(0, i)]);
+                AssertThrow(it != node_of_dof.end(), ExcInternalError());
+                own_cell_nodes[c * nodes_per_cell + i] = it->second;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    lo[d] = std::min(lo[d], support.quadrature_point(i)[d]);
+                    hi[d] = std::max(hi[d], support.quadrature_point(i)[d]);
+                  }
+              }
+            const Tensor<1, dim>          r = reach(cell);
+            std::array<unsigned int, dim> b_lo, b_hi;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                lo[d] -= r[d] * (1 + 1e-12);
+                hi[d] += r[d] * (1 + 1e-12);
+                b_lo[d] = bucket_of(lo, d);
+                b_hi[d] = bucket_of(hi, d);
+              }
+            std::array<unsigned int, dim> b = b_lo;
+            while (true)
+              {
+                for (const auto n : buckets[flat(b)])
+                  {
+                    bool inside = true;
+                    for (unsigned int d = 0; d < dim; ++d)
+                      inside = inside && positions[n][d] >= lo[d] && positions[n][d] <= hi[d];
+                    if (inside)
+                      per_cell[c].push_back(n);
+                  }
+                unsigned int d = 0;
+                for (; d < dim; ++d)
+                  if (b[d] < b_hi[d])
+                    {
+                      ++b[d];
+                      break;
+                    }
+                  else
+                    b[d] = b_lo[d];
+                if (d == dim)
+                  break;
+              }
+          }
+      for (unsigned int c = 0; c < n_cells; ++c)
+        cell_offsets[c + 1] = cell_offsets[c] + per_cell[c].size();
+      cell_nodes.reserve(cell_offsets.back());
+      for (auto &list : per_cell)
+        cell_nodes.insert(cell_nodes.end(), list.begin(), list.end());
+    }
+
+
+
+    template class FluidNodes<2>;
+    template class FluidNodes<3>;
+  } // namespace coupling
+} // namespace ifem

@@ -1,0 +1,135 @@
+#include <deal.II/lac/full_matrix.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/coupling/rkpm_kernel.h>
+
+#include <sstream>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    namespace
+    {
+      /** Extent of @p cell per direction, from its vertices. */
+      template <typename Cell, int dim = Cell::AccessorType::dimension>
+      Tensor<1, dim>
+      cell_extent(const Cell &cell)
+      {
+        Point<dim> lo = cell->vertex(0), hi = lo;
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+              hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+            }
+        return hi - lo;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    RKPMKernel<dim>::RKPMKernel(const double dilation, const unsigned int fluid_degree)
+      : dilation(dilation)
+      , fluid_degree(fluid_degree)
+    {
+    }
+
+
+
+    template <int dim>
+    double
+    RKPMKernel<dim>::window(const double z)
+    {
+      if (z <= 0.5)
+        return 2. / 3. - 4 * z * z + 4 * z * z * z;
+      if (z <= 1)
+        return 4. / 3. - 4 * z + 4 * z * z - 4. / 3. * z * z * z;
+      return 0;
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    RKPMKernel<dim>::reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const
+    {
+      return (dilation / fluid_degree) * cell_extent(cell);
+    }
+
+
+
+    template <int dim>
+    void
+    RKPMKernel<dim>::weights(const PointInCell<dim>                       &point,
+                             const FluidNodes<dim>                        &nodes,
+                             std::vector<std::pair<unsigned int, double>> &row) const
+    {
+      constexpr unsigned int n          = dim + 1;
+      const Tensor<1, dim>   a          = reach(point.cell);
+      const auto             candidates = nodes.candidates(point.cell->active_cell_index());
+
+      // windows and the moment matrix, with H scaled by a (phi does not change)
+      const std::size_t  first = row.size();
+      FullMatrix<double> M(n, n);
+      double             H[n];
+      for (const unsigned int J : candidates)
+        {
+          double W = nodes.weights[J];
+          for (unsigned int d = 0; d < dim && W != 0; ++d)
+            W *= window(std::abs(point.x[d] - nodes.positions[J][d]) / a[d]);
+          if (W == 0)
+            continue;
+          row.emplace_back(J, W);
+          H[0] = 1;
+          for (unsigned int d = 0; d < dim; ++d)
+            H[d + 1] = (point.x[d] - nodes.positions[J][d]) / a[d];
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              M(i, j) += H[i] * H[j] * W;
+        }
+
+      // M^{-1} H(0): refuse a singular or badly conditioned moment matrix
+      FullMatrix<double> M_inv(n, n);
+      double             condition = std::numeric_limits<double>::infinity();
+      if (row.size() - first >= n)
+        {
+          M_inv = M;
+          try
+            {
+              M_inv.gauss_jordan();
+              condition = M.l1_norm() * M_inv.l1_norm();
+            }
+          catch (...)
+            {
+            }
+        }
+      if (!(condition < 1e10))
+        {
+          std::ostringstream message;
+          message << "RKPM kernel: the moment matrix of solid point " << point.id << " at ("
+                  << point.x << ") is singular or badly conditioned (condition number "
+                  << condition << ", " << row.size() - first
+                  << " fluid nodes in the support); increase Coupling/Dilation";
+          throw RunAborted(message.str());
+        }
+      double c[n];
+      for (unsigned int i = 0; i < n; ++i)
+        c[i] = M_inv(i, 0);
+      for (std::size_t k = first; k < row.size(); ++k)
+        {
+          const unsigned int J   = row[k].first;
+          double             phi = c[0];
+          for (unsigned int d = 0; d < dim; ++d)
+            phi += c[d + 1] * (point.x[d] - nodes.positions[J][d]) / a[d];
+          row[k].second *= phi;
+        }
+    }
+
+
+
+    template class RKPMKernel<2>;
+    template class RKPMKernel<3>;
+  } // namespace coupling
+} // namespace ifem
