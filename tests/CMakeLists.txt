@@ -10,10 +10,11 @@
 # build has IFEM_DEBUG_TESTS=ON, the same test runs a second time as name.debug with
 # ifem_debug (deal.II's assertions on) against the same .output.
 #
-#   ifem_add_unit_test(NAME name [ABS a] [REL r] [DEBUG])
+#   ifem_add_unit_test(NAME name [NPROC n] [ABS a] [REL r] [DEBUG])
 #
-# builds the program name.cc against the library, runs it and compares what it prints with
-# name.output in the same way (with DEBUG also against the debug library, as name.debug).
+# builds the program name.cc against the library, runs it (with mpirun -np n when NPROC is
+# given) and compares what it prints with name.output (or name.mpirun=n.output) in the same
+# way (with DEBUG also against the debug library, as name.debug).
 
 find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
@@ -72,12 +73,22 @@ function(ifem_add_prm_test)
 endfunction()
 
 function(ifem_add_unit_test)
-  cmake_parse_arguments(T "DEBUG" "NAME;ABS;REL" "" ${ARGN})
+  cmake_parse_arguments(T "DEBUG" "NAME;ABS;REL;NPROC" "" ${ARGN})
   if(NOT T_ABS)
     set(T_ABS 1e-10)
   endif()
   if(NOT T_REL)
     set(T_REL 1e-6)
+  endif()
+  set(_expected ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.output)
+  set(_suffix "")
+  if(T_NPROC)
+    set(_suffix .mpirun=${T_NPROC})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.mpirun=${T_NPROC}.output)
+      set(_expected ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.mpirun=${T_NPROC}.output)
+    endif()
+  else()
+    set(T_NPROC 0)
   endif()
   set(_variants release)
   if(T_DEBUG AND IFEM_DEBUG_TESTS)
@@ -86,28 +97,36 @@ function(ifem_add_unit_test)
   foreach(_variant ${_variants})
     if(_variant STREQUAL "release")
       set(_exe test_${T_NAME})
-      set(_name ${T_NAME})
-      add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
-      target_link_libraries(${_exe} ifem_lib)
-      deal_ii_setup_target(${_exe})
+      set(_name ${T_NAME}${_suffix})
+      if(NOT TARGET ${_exe})
+        add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
+        target_link_libraries(${_exe} ifem_lib)
+        deal_ii_setup_target(${_exe})
+      endif()
     else()
       set(_exe test_${T_NAME}.g)
-      set(_name ${T_NAME}.debug)
-      add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
-      target_link_libraries(${_exe} ifem_lib_debug)
-      deal_ii_setup_target(${_exe} DEBUG)
+      set(_name ${T_NAME}${_suffix}.debug)
+      if(NOT TARGET ${_exe})
+        add_executable(${_exe} ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.cc)
+        target_link_libraries(${_exe} ifem_lib_debug)
+        deal_ii_setup_target(${_exe} DEBUG)
+      endif()
     endif()
     add_test(NAME ${_name}
       COMMAND ${CMAKE_COMMAND}
         -DIFEM=$<TARGET_FILE:${_exe}>
-        -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME}.output
+        -DEXPECTED=${_expected}
         -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
-        -DNPROC=0
+        -DNPROC=${T_NPROC}
+        -DMPIEXEC=${MPIEXEC_EXECUTABLE}
         -DEXIT=0
         -DABS=${T_ABS}
         -DREL=${T_REL}
         -DNUMDIFF=${NUMDIFF_EXECUTABLE}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_test.cmake)
+    if(NOT T_NPROC EQUAL 0)
+      set_tests_properties(${_name} PROPERTIES PROCESSORS ${T_NPROC})
+    endif()
     set_tests_properties(${_name} PROPERTIES TIMEOUT 600)
   endforeach()
 endfunction()
@@ -164,3 +183,8 @@ ifem_add_prm_test(NAME solid_inverted_stops EXIT 2 DEBUG)
 # errors); error figures printed with 1 digit and compared with ABS 1e-12 (each must stay
 # below 1e-12); the interpolation errors to 3 digits (REL 1e-3)
 ifem_add_unit_test(NAME coupling_kernels ABS 1e-12 REL 1e-3)
+# --- coupling: a cloud moving across cells (and, on 2 ranks, across the subdomains): row
+# sums stay 1 (ABS 1e-12), the interpolated values are the same with 1 and 2 ranks (REL
+# 1e-10 on 12 digits), a point leaving the box stops the run naming it
+ifem_add_unit_test(NAME coupling_moving ABS 1e-12 REL 1e-10 DEBUG)
+ifem_add_unit_test(NAME coupling_moving NPROC 2 ABS 1e-12 REL 1e-10)

@@ -55,11 +55,6 @@ namespace ifem
       const IndexSet &owned = dof_handler.locally_owned_dofs();
       ghosted.reinit(owned, nodes.relevant_dofs(), communicator);
       writable.reinit(owned, nodes.relevant_dofs(), communicator, true);
-      particles.signals.particle_lost.connect(
-        [this](const typename Particles::ParticleIterator<dim> &particle,
-               const typename Triangulation<dim>::active_cell_iterator &) {
-          lost.push_back(particle->get_id());
-        });
     }
 
 
@@ -90,21 +85,40 @@ namespace ifem
 
     template <int dim>
     void
+    CouplingOperator<dim>::insert(const std::vector<Point<dim>> &points)
+    {
+      // Every rank hands over a contiguous block of the points (rank r: the r-th of P
+      // blocks), so that the implicit particle ids follow the order of the points and the
+      // search for their cells is shared by the ranks.
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+      const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
+      AssertThrow(points.size() >= n_ranks,
+                  ExcMessage("the coupling needs at least as many solid points as MPI ranks"));
+      const std::size_t begin = points.size() * rank / n_ranks;
+      const std::size_t end   = points.size() * (rank + 1) / n_ranks;
+      particles.clear();
+      particles.insert_global_particles(std::vector<Point<dim>>(points.begin() + begin,
+                                                                points.begin() + end),
+                                        global_boxes);
+      // the ids start at the handler's next free index: shift them to 0 ... N-1
+      types::particle_index first = std::numeric_limits<types::particle_index>::max();
+      for (const auto &p : particles)
+        first = std::min(first, p.get_id());
+      first = Utilities::MPI::min(first, communicator);
+      if (first != 0)
+        for (auto &p : particles)
+          p.set_id(p.get_id() - first);
+      check_all_particles_found(points);
+    }
+
+
+
+    template <int dim>
+    void
     CouplingOperator<dim>::reinit(const std::vector<Point<dim>> &points)
     {
       n_solid_points = points.size();
-      particles.clear();
-      const bool              root = Utilities::MPI::this_mpi_process(communicator) == 0;
-      std::vector<Point<dim>> positions;
-      std::vector<types::particle_index> ids;
-      if (root)
-        {
-          positions = points;
-          for (unsigned int i = 0; i < points.size(); ++i)
-            ids.push_back(i);
-        }
-      particles.insert_global_particles(positions, global_boxes, {}, ids);
-      check_all_particles_found(points);
+      insert(points);
       build_map();
     }
 
@@ -117,26 +131,11 @@ namespace ifem
       AssertDimension(points.size(), n_solid_points);
       for (auto &p : particles)
         p.set_location(points[p.get_id()]);
-      lost.clear();
       particles.sort_particles_into_subdomains_and_cells();
-      // a particle that moved beyond this rank's ghost layer in one step is found again
-      // by a global search
+      // a particle that moved beyond this rank's ghost layer in one step is lost to the
+      // sort: then all are inserted again by a global search
       if (particles.n_global_particles() < n_solid_points)
-        {
-          std::set<unsigned int> all_lost;
-          for (const auto &l : Utilities::MPI::all_gather(communicator, lost))
-            all_lost.insert(l.begin(), l.end());
-          std::vector<Point<dim>>            positions;
-          std::vector<types::particle_index> ids;
-          if (Utilities::MPI::this_mpi_process(communicator) == 0)
-            for (const auto i : all_lost)
-              {
-                positions.push_back(points[i]);
-                ids.push_back(i);
-              }
-          particles.insert_global_particles(positions, global_boxes, {}, ids);
-          check_all_particles_found(points);
-        }
+        insert(points);
       build_map();
     }
 

@@ -115,6 +115,9 @@ namespace ifem
     private:
       void
       build_map();
+      /** (Re)inserts all points as particles by a global search. */
+      void
+      insert(const std::vector<Point<dim>> &points);
       /** Stops the run if a particle was lost, naming it. */
       void
       check_all_particles_found(const std::vector<Point<dim>> &points);
