@@ -40,6 +40,11 @@ add_executable(ifem ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 target_link_libraries(ifem ifem_lib)
 deal_ii_setup_target(ifem)
 
+# Benchmark programs (contrib/bench/*.cc), run by the scripts next to them.
+add_executable(bench_coupling_cost ${CMAKE_SOURCE_DIR}/contrib/bench/coupling_cost.cc)
+target_link_libraries(bench_coupling_cost ifem_lib)
+deal_ii_setup_target(bench_coupling_cost)
+
 # The same library and application against deal.II's debug library (assertions on), for
 # the fast tests; built only when asked (contrib/setup.sh --tests).
 option(IFEM_DEBUG_TESTS "Also build ifem_debug and run the fast tests with it" OFF)

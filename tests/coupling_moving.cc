@@ -27,6 +27,7 @@
 #include <ifem/coupling/rkpm_kernel.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -123,6 +124,19 @@ main(int argc, char **argv)
                       << ", sum of interpolated values = " << std::setprecision(12) << sum
                       << std::endl;
         }
+      // the particles with their interpolated velocity and a force, as VTU/PVTU + PVD
+      {
+        Vector<double> values, force(2 * op.n_points());
+        op.interpolate(v, values);
+        for (unsigned int i = 0; i < force.size(); ++i)
+          force[i] = -values[i];
+        io::OutputSeries series(".", name + "_particles", MPI_COMM_WORLD);
+        op.write_particles(series, 1.0, values, force);
+        std::ifstream pvd(name + "_particles.pvd");
+        if (root)
+          std::cout << name << ": particles written to " << name
+                    << "_particles.pvd: " << (pvd.good() ? "yes" : "no") << std::endl;
+      }
       const auto nonzeros = op.n_nonzeros(); // collective
       if (root)
         std::cout << name << ": max |row sum - 1| over 21 positions = " << one_digit(worst)

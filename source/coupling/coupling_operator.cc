@@ -150,33 +150,34 @@ namespace ifem
       entries.clear();
       std::string error;
       const auto &tria = dof_handler.get_triangulation();
-      for (const auto &cell : tria.active_cell_iterators())
-        if (cell->is_locally_owned() && particles.n_particles_in_cell(cell) > 0 &&
-            error.empty())
-          {
-            const typename DoFHandler<dim>::active_cell_iterator dof_cell(&tria,
-                                                                          cell->level(),
-                                                                          cell->index(),
-                                                                          &dof_handler);
-            for (const auto &p : particles.particles_in_cell(cell))
-              {
-                PointInCell<dim> point{p.get_location(),
-                                       p.get_reference_location(),
-                                       dof_cell,
-                                       static_cast<unsigned int>(p.get_id())};
-                try
-                  {
-                    kernel->weights(point, nodes, entries);
-                  }
-                catch (const RunAborted &e)
-                  {
-                    error = e.what();
-                    break;
-                  }
-                row_ids.push_back(point.id);
-                row_offsets.push_back(entries.size());
-              }
-          }
+      // the particles are stored cell by cell: one pass over them (not over the cells, so
+      // that the cost does not grow with the fluid mesh)
+      typename DoFHandler<dim>::active_cell_iterator dof_cell;
+      for (const auto &p : particles)
+        {
+          const auto cell = p.get_surrounding_cell();
+          if (dof_cell.state() != IteratorState::valid || dof_cell->level() != cell->level() ||
+              dof_cell->index() != cell->index())
+            dof_cell = typename DoFHandler<dim>::active_cell_iterator(&tria,
+                                                                      cell->level(),
+                                                                      cell->index(),
+                                                                      &dof_handler);
+          PointInCell<dim> point{p.get_location(),
+                                 p.get_reference_location(),
+                                 dof_cell,
+                                 static_cast<unsigned int>(p.get_id())};
+          try
+            {
+              kernel->weights(point, nodes, entries);
+            }
+          catch (const RunAborted &e)
+            {
+              error = e.what();
+              break;
+            }
+          row_ids.push_back(point.id);
+          row_offsets.push_back(entries.size());
+        }
       stop_if_any(communicator, error);
     }
 
