@@ -86,13 +86,16 @@ namespace ifem
                             Quadrature<dim>(velocity.get_unit_support_points()),
                             update_quadrature_points);
       std::vector<types::global_dof_index>                      cell_dofs(fe.n_dofs_per_cell());
-      Tensor<1, dim>                                            max_reach;
+      Tensor<1, dim>                                            max_reach, max_extent;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             const Tensor<1, dim> r = reach(cell);
             for (unsigned int d = 0; d < dim; ++d)
-              max_reach[d] = std::max(max_reach[d], r[d]);
+              {
+                max_reach[d]  = std::max(max_reach[d], r[d]);
+                max_extent[d] = std::max(max_extent[d], cell->extent_in_direction(d));
+              }
             support.reinit(cell);
             cell->get_dof_indices(cell_dofs);
             for (unsigned int i = 0; i < nodes_per_cell; ++i)
@@ -190,7 +193,8 @@ namespace ifem
       for (unsigned int d = 0; d < dim; ++d)
         {
           const double extent = std::max(upper[d] - lower[d], 1e-300);
-          const double size   = max_reach[d] > 0 ? max_reach[d] : extent;
+          // buckets about the size of the larger of a cell and the kernel's reach
+          const double size = std::max(max_reach[d], max_extent[d]);
           n_buckets[d]        = std::max(1u, std::min(1024u, unsigned(extent / size)));
           bucket_size[d]      = extent / n_buckets[d];
         }
