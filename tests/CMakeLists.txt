@@ -188,3 +188,5 @@ ifem_add_unit_test(NAME coupling_kernels ABS 1e-12 REL 1e-3)
 # 1e-10 on 12 digits), a point leaving the box stops the run naming it
 ifem_add_unit_test(NAME coupling_moving ABS 1e-12 REL 1e-10 DEBUG)
 ifem_add_unit_test(NAME coupling_moving NPROC 2 ABS 1e-12 REL 1e-10)
+# --- solid: a Mooney-Rivlin disk (hyper_ball, curved rim) with Newmark's rule
+ifem_add_prm_test(NAME solid_disk_newmark ABS 1e-10 REL 1e-6 DEBUG)

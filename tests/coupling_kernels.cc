@@ -30,6 +30,7 @@
 
 #include <ifem/base/input_error.h>
 #include <ifem/coupling/coupling_operator.h>
+#include <ifem/coupling/coupling_parameters.h>
 #include <ifem/coupling/fe_kernel.h>
 #include <ifem/coupling/peskin_kernel.h>
 #include <ifem/coupling/rkpm_kernel.h>
@@ -99,11 +100,10 @@ namespace
   std::unique_ptr<coupling::Kernel<dim>>
   make_kernel(const std::string &name, const Fluid<dim> &fluid)
   {
-    if (name == "rkpm")
-      return std::make_unique<coupling::RKPMKernel<dim>>(2.0, 2);
-    if (name == "peskin")
-      return std::make_unique<coupling::PeskinKernel<dim>>(2);
-    return std::make_unique<coupling::FEKernel<dim>>(fluid.fe.base_element(0));
+    coupling::CouplingParameters parameters;
+    parameters.kernel   = name;
+    parameters.dilation = 2.0;
+    return coupling::create_kernel<dim>(parameters, fluid.fe.base_element(0));
   }
 
   /** Pseudo-random points in the box [lo, hi] (fixed seed). */

@@ -4,6 +4,7 @@
 
 #include <ifem/base/grid_description.h>
 #include <ifem/base/input_error.h>
+#include <ifem/coupling/coupling_parameters.h>
 #include <ifem/fluid/boundary_conditions.h>
 #include <ifem/fluid/flow_functionals.h>
 #include <ifem/fluid/fluid_parameters.h>
@@ -55,6 +56,7 @@ namespace ifem
       prm.leave_subsection();
       solid::MaterialParameters::declare_parameters(prm);
       solid::SolidParameters::declare_parameters(prm);
+      coupling::CouplingParameters::declare_parameters(prm);
     }
 
     /** "A/B/entry=value" as parameter-file text. */

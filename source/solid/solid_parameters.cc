@@ -37,11 +37,17 @@ namespace ifem
                           Patterns::Selection("static|dynamic"),
                           "Solid-only scenes: static equilibrium (Newton, in load steps) or "
                           "dynamics in time (generalised-alpha).");
+        prm.declare_entry("Time integrator",
+                          "generalized alpha",
+                          Patterns::Selection("generalized alpha|newmark"),
+                          "Solid-only dynamic scenes: the generalised-alpha scheme of Chung "
+                          "and Hulbert with the spectral radius below, or Newmark's average "
+                          "acceleration rule (beta = 1/4, gamma = 1/2: no numerical damping).");
         prm.declare_entry("Spectral radius",
                           "1",
                           Patterns::Double(0, 1),
-                          "rho_inf of the generalised-alpha scheme (Chung-Hulbert): 1 is "
-                          "Newmark's trapezoidal rule (no numerical damping), smaller values "
+                          "rho_inf of the generalised-alpha scheme (Chung-Hulbert): 1 gives "
+                          "no numerical damping (alpha_m = alpha_f = 1/2), smaller values "
                           "damp the highest frequencies.");
         prm.declare_entry("Mass",
                           "consistent",
@@ -116,6 +122,7 @@ namespace ifem
           tracked_points.push_back(parse_vector(p, dim, "Solid/Tracked points"));
         dynamic         = prm.get("Analysis") == "dynamic";
         spectral_radius = prm.get_double("Spectral radius");
+        newmark         = prm.get("Time integrator") == "newmark";
         lumped_mass     = prm.get("Mass") == "lumped";
         load_steps      = prm.get_integer("Load steps");
         tolerance       = prm.get_double("Nonlinear tolerance");

@@ -38,10 +38,11 @@ namespace ifem
       solid.gravity_force(parameters.gravity, f_ext);
       a.reinit(solid.n_dofs());
 
-      // Chung-Hulbert parameters from the spectral radius at infinite frequency
+      // Chung-Hulbert parameters from the spectral radius at infinite frequency, or
+      // Newmark's average acceleration rule
       const double rho = parameters.spectral_radius;
-      alpha_m          = (2 * rho - 1) / (rho + 1);
-      alpha_f          = rho / (rho + 1);
+      alpha_m          = parameters.newmark ? 0. : (2 * rho - 1) / (rho + 1);
+      alpha_f          = parameters.newmark ? 0. : rho / (rho + 1);
       gamma            = 0.5 - alpha_m + alpha_f;
       beta             = 0.25 * (1 - alpha_m + alpha_f) * (1 - alpha_m + alpha_f);
     }

@@ -32,7 +32,8 @@ namespace ifem
       std::vector<std::vector<double>> tracked_points;
 
       bool         dynamic         = false;
-      double       spectral_radius = 1;     ///< of generalised-alpha; 1: Newmark trapezoidal
+      double       spectral_radius = 1;     ///< of generalised-alpha
+      bool         newmark         = false; ///< Newmark average acceleration instead
       bool         lumped_mass     = false; ///< in a solid-only dynamic scene
       unsigned int load_steps      = 1;
       double       tolerance       = 1e-10;

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <deal.II/fe/fe.h>
+
+#include <ifem/coupling/kernel.h>
+
+#include <memory>
+#include <string>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    /**
+     * The coupling's kernel from the subsection "Coupling": which delta function, and the
+     * RKPM dilation in units of the local fluid node spacing.
+     */
+    struct CouplingParameters
+    {
+      static void
+      declare_parameters(ParameterHandler &prm);
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      std::string kernel   = "rkpm";
+      double      dilation = 2;
+    };
+
+    /**
+     * The kernel the parameters name, for a fluid whose velocity element (the first base
+     * element of its FESystem) is @p velocity_element; it must outlive the kernel.
+     */
+    template <int dim>
+    std::unique_ptr<Kernel<dim>>
+    create_kernel(const CouplingParameters &parameters,
+                  const FiniteElement<dim> &velocity_element);
+  } // namespace coupling
+} // namespace ifem

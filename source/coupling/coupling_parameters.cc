@@ -1,0 +1,67 @@
+#include <ifem/coupling/coupling_parameters.h>
+#include <ifem/coupling/fe_kernel.h>
+#include <ifem/coupling/peskin_kernel.h>
+#include <ifem/coupling/rkpm_kernel.h>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    void
+    CouplingParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Coupling");
+      {
+        prm.declare_entry("Kernel",
+                          "rkpm",
+                          Patterns::Selection("rkpm|peskin|fe"),
+                          "The delta function that interpolates the fluid velocity to the "
+                          "solid points and spreads their forces (the same for both). rkpm: "
+                          "the paper's reproducing kernel (Eqs. 17-22), exact for linear "
+                          "fields on any mesh; peskin: the 4-point function, uniform "
+                          "Cartesian grids only; fe: the fluid shape functions of the cell "
+                          "holding the point.");
+        prm.declare_entry("Dilation",
+                          "2",
+                          Patterns::Double(0.5, 10),
+                          "RKPM: the support half-width a of the cubic-spline window, in "
+                          "units of the local fluid velocity-node spacing (cell size / "
+                          "velocity degree); 1.5 ... 2.5 is usual, below 1 the moment matrix "
+                          "becomes singular.");
+      }
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    CouplingParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Coupling");
+      {
+        kernel   = prm.get("Kernel");
+        dilation = prm.get_double("Dilation");
+      }
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    std::unique_ptr<Kernel<dim>>
+    create_kernel(const CouplingParameters &parameters,
+                  const FiniteElement<dim> &velocity_element)
+    {
+      if (parameters.kernel == "rkpm")
+        return std::make_unique<RKPMKernel<dim>>(parameters.dilation, velocity_element.degree);
+      if (parameters.kernel == "peskin")
+        return std::make_unique<PeskinKernel<dim>>(velocity_element.degree);
+      return std::make_unique<FEKernel<dim>>(velocity_element);
+    }
+
+    template std::unique_ptr<Kernel<2>>
+    create_kernel<2>(const CouplingParameters &, const FiniteElement<2> &);
+    template std::unique_ptr<Kernel<3>>
+    create_kernel<3>(const CouplingParameters &, const FiniteElement<3> &);
+  } // namespace coupling
+} // namespace ifem
