@@ -48,7 +48,7 @@ namespace ifem
         dof_handler.get_triangulation(),
         std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
           [](const auto &cell) { return cell->is_locally_owned(); }),
-        1,
+        std::min(1u, dof_handler.get_triangulation().n_global_levels() - 1),
         true,
         16);
       global_boxes          = Utilities::MPI::all_gather(communicator, local_boxes);

@@ -123,7 +123,7 @@ namespace ifem
             dof_handler.get_triangulation(),
             std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
               [](const auto &cell) { return cell->is_locally_owned(); }),
-            1,
+            std::min(1u, dof_handler.get_triangulation().n_global_levels() - 1),
             true,
             16);
           std::vector<BoundingBox<dim>> reach_boxes;
@@ -195,8 +195,8 @@ namespace ifem
           const double extent = std::max(upper[d] - lower[d], 1e-300);
           // buckets about the size of the larger of a cell and the kernel's reach
           const double size = std::max(max_reach[d], max_extent[d]);
-          n_buckets[d]        = std::max(1u, std::min(1024u, unsigned(extent / size)));
-          bucket_size[d]      = extent / n_buckets[d];
+          n_buckets[d]      = std::max(1u, std::min(1024u, unsigned(extent / size)));
+          bucket_size[d]    = extent / n_buckets[d];
         }
       auto bucket_of = [&](const Point<dim> &x, const unsigned int d) {
         const int b = int(std::floor((x[d] - lower[d]) / bucket_size[d]));
