@@ -2,8 +2,10 @@
 // across the boundary between the ranks' subdomains): every step the particles are moved
 // and re-sorted and Phi rebuilt. Printed per step for the RKPM and the FE kernel: the
 // largest |row sum - 1| (1 digit, must stay below 1e-12) and the sum of the interpolated
-// values of a smooth field (12 digits: the same with 1 and 2 ranks). At the end a point
-// is moved out of the fluid box: the run stops naming it.
+// values of a smooth field (12 digits: the same with 1 and 2 ranks). Then the adjointness of
+// spread and interpolate (with the spread contributions of one rank's particles to the other
+// rank's DoFs), the particles as VTU, and a point moved out of the fluid box: the run stops
+// naming it.
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -136,6 +138,22 @@ main(int argc, char **argv)
         if (root)
           std::cout << name << ": particles written to " << name
                     << "_particles.pvd: " << (pvd.good() ? "yes" : "no") << std::endl;
+      }
+      // spreading is the transpose of interpolation across ranks too: sum F.v_I = b.v
+      {
+        Vector<double> values, force(2 * op.n_points());
+        op.interpolate(v, values);
+        for (unsigned int i = 0; i < force.size(); ++i)
+          force[i] = std::cos(0.7 * i);
+        TrilinosWrappers::MPI::Vector b(v);
+        b = 0;
+        op.spread(force, b);
+        const double solid_power = force * values;
+        const double fluid_power = b * v;                         // collective
+        const double norms       = force.l2_norm() * v.l2_norm(); // collective
+        if (root)
+          std::cout << name << ": |F.v_I - b.v| / (|F| |v|) = "
+                    << one_digit(std::abs(solid_power - fluid_power) / norms) << std::endl;
       }
       const auto nonzeros = op.n_nonzeros(); // collective
       if (root)
