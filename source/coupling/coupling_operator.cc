@@ -4,6 +4,7 @@
 
 #include <deal.II/particles/data_out.h>
 
+#include <ifem/base/collective.h>
 #include <ifem/base/input_error.h>
 #include <ifem/coupling/coupling_operator.h>
 
@@ -14,20 +15,6 @@ namespace ifem
 {
   namespace coupling
   {
-    namespace
-    {
-      /** Throws RunAborted on every rank if @p message is non-empty on any. */
-      void
-      stop_if_any(const MPI_Comm comm, const std::string &message)
-      {
-        for (const auto &m : Utilities::MPI::all_gather(comm, message))
-          if (!m.empty())
-            throw RunAborted(m);
-      }
-    } // namespace
-
-
-
     template <int dim>
     CouplingOperator<dim>::CouplingOperator(const DoFHandler<dim>       &dof_handler,
                                             const Mapping<dim>          &mapping,
@@ -178,7 +165,7 @@ namespace ifem
           row_ids.push_back(point.id);
           row_offsets.push_back(entries.size());
         }
-      stop_if_any(communicator, error);
+      throw_on_all_ranks_if_any<RunAborted>(error, communicator);
     }
 
 
@@ -197,10 +184,7 @@ namespace ifem
             for (unsigned int c = 0; c < dim; ++c)
               solid_values[dim * row_ids[r] + c] += phi * ghosted[nodes.dofs[J][c]];
           }
-      if (Utilities::MPI::n_mpi_processes(communicator) > 1)
-        Utilities::MPI::sum(ArrayView<const double>(solid_values.begin(), solid_values.size()),
-                            communicator,
-                            make_array_view(solid_values));
+      sum_over_ranks(solid_values, communicator);
     }
 
 

@@ -87,10 +87,11 @@ namespace ifem
                             update_quadrature_points);
       std::vector<types::global_dof_index>                      cell_dofs(fe.n_dofs_per_cell());
       Tensor<1, dim>                                            max_reach, max_extent;
+      cell_reach.resize(dof_handler.get_triangulation().n_active_cells());
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            const Tensor<1, dim> r = reach(cell);
+            const Tensor<1, dim> r = cell_reach[cell->active_cell_index()] = reach(cell);
             for (unsigned int d = 0; d < dim; ++d)
               {
                 max_reach[d]  = std::max(max_reach[d], r[d]);
@@ -245,7 +246,7 @@ namespace ifem
                     hi[d] = std::max(hi[d], support.quadrature_point(i)[d]);
                   }
               }
-            const Tensor<1, dim>          r = reach(cell);
+            const Tensor<1, dim>         &r = cell_reach[c];
             std::array<unsigned int, dim> b_lo, b_hi;
             for (unsigned int d = 0; d < dim; ++d)
               {

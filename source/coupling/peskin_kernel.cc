@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <ifem/base/collective.h>
 #include <ifem/base/input_error.h>
 #include <ifem/coupling/peskin_kernel.h>
 
@@ -84,12 +85,12 @@ namespace ifem
           spacing[d] = e_max / fluid_degree;
           origin[d]  = Utilities::MPI::min(lowest[d], comm);
         }
-      const auto problems = Utilities::MPI::all_gather(comm, problem);
-      for (const auto &p : problems)
-        IFEM_CHECK_INPUT(p.empty(),
-                         "Coupling/Kernel = peskin needs a uniform Cartesian fluid grid (use "
-                         "rkpm or fe on other meshes): " +
-                           p);
+      throw_on_all_ranks_if_any<InputError>(
+        problem.empty() ? problem :
+                          "Coupling/Kernel = peskin needs a uniform Cartesian fluid grid (use "
+                          "rkpm or fe on other meshes): " +
+                            problem,
+        comm);
     }
 
 

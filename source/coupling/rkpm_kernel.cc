@@ -67,7 +67,7 @@ namespace ifem
                              std::vector<std::pair<unsigned int, double>> &row) const
     {
       constexpr unsigned int n          = dim + 1;
-      const Tensor<1, dim>   a          = reach(point.cell);
+      const Tensor<1, dim>  &a          = nodes.reach(point.cell->active_cell_index());
       const auto             candidates = nodes.candidates(point.cell->active_cell_index());
 
       // windows and the moment matrix, with H scaled by a (phi does not change)

@@ -11,6 +11,7 @@
 
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <ifem/base/collective.h>
 #include <ifem/base/input_error.h>
 #include <ifem/solid/lagrangian_solid.h>
 
@@ -197,30 +198,6 @@ namespace ifem
 
 
 
-    template <int dim>
-    void
-    LagrangianSolid<dim>::sum_over_ranks(Vector<double> &v) const
-    {
-      if (Utilities::MPI::n_mpi_processes(communicator) > 1)
-        Utilities::MPI::sum(ArrayView<const double>(v.begin(), v.size()),
-                            communicator,
-                            make_array_view(v));
-    }
-
-
-
-    template <int dim>
-    void
-    LagrangianSolid<dim>::stop_if_any_rank_failed(const std::string &message) const
-    {
-      const auto messages = Utilities::MPI::all_gather(communicator, message);
-      for (const auto &m : messages)
-        if (!m.empty())
-          throw RunAborted(m);
-    }
-
-
-
     namespace
     {
       template <typename Cell>
@@ -256,7 +233,7 @@ namespace ifem
               for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
                 m[dofs[i]] += rho_s * fe_values.shape_value(i, q) * fe_values.JxW(q);
           }
-      sum_over_ranks(m);
+      sum_over_ranks(m, communicator);
       return m;
     }
 
@@ -297,8 +274,8 @@ namespace ifem
             for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
               f[dofs[i]] += cell_force[i];
           }
-      stop_if_any_rank_failed(error);
-      sum_over_ranks(f);
+      throw_on_all_ranks_if_any<RunAborted>(error, communicator);
+      sum_over_ranks(f, communicator);
     }
 
 
@@ -340,8 +317,8 @@ namespace ifem
                                 fe_values.JxW(q);
               }
           }
-      stop_if_any_rank_failed(error);
-      sum_over_ranks(f);
+      throw_on_all_ranks_if_any<RunAborted>(error, communicator);
+      sum_over_ranks(f, communicator);
     }
 
 
@@ -454,8 +431,8 @@ namespace ifem
             constraints.distribute_local_to_global(cell_matrix, dofs, matrix);
           }
       matrix.compress(VectorOperation::add);
-      stop_if_any_rank_failed(error);
-      sum_over_ranks(f);
+      throw_on_all_ranks_if_any<RunAborted>(error, communicator);
+      sum_over_ranks(f, communicator);
     }
 
 

@@ -2,6 +2,7 @@
 
 #include <deal.II/base/function.h>
 
+#include <ifem/base/collective.h>
 #include <ifem/base/input_error.h>
 #include <ifem/solid/structural_solver.h>
 
@@ -78,10 +79,7 @@ namespace ifem
       solution.reinit(rhs.size());
       for (const auto i : owned)
         solution[i] = x[i];
-      if (Utilities::MPI::n_mpi_processes(comm) > 1)
-        Utilities::MPI::sum(ArrayView<const double>(solution.begin(), solution.size()),
-                            comm,
-                            make_array_view(solution));
+      sum_over_ranks(solution, comm);
     }
 
 
@@ -157,16 +155,28 @@ namespace ifem
       Vector<double> u_new = u_old;
       u_new.add(dt, v_old, dt * dt * (0.5 - beta), a_old);
 
-      Vector<double>                u_af, a_new, a_am, f_int, r, du;
+      Vector<double>                u_af, a_new, a_am, f_int, r, du, ma(u.size());
       TrilinosWrappers::MPI::Vector a_am_owned(owned, comm), m_a(owned, comm);
       double                        reference = 0;
+      // a_{n+1} of the Newmark displacement update, and the accepted step
+      auto acceleration_of = [&](const Vector<double> &u_next) {
+        a_new = u_next;
+        a_new -= u_old;
+        a_new.add(-dt, v_old, -dt * dt * (0.5 - beta), a_old);
+        a_new /= beta * dt * dt;
+      };
+      auto accept = [&]() {
+        acceleration_of(u_new);
+        u = u_new;
+        a = a_new;
+        v = v_old;
+        v.add(dt * (1 - gamma), a_old, dt * gamma, a_new);
+        solid.time += dt;
+      };
       for (unsigned int it = 0; it <= parameters.max_iterations; ++it)
         {
-          // a_{n+1} from the Newmark displacement update, then the alpha-levels
-          a_new = u_new;
-          a_new -= u_old;
-          a_new.add(-dt, v_old, -dt * dt * (0.5 - beta), a_old);
-          a_new /= beta * dt * dt;
+          // the alpha-levels
+          acceleration_of(u_new);
           u_af = u_old;
           u_af.sadd(alpha_f, 1 - alpha_f, u_new);
           a_am = a_old;
@@ -178,13 +188,10 @@ namespace ifem
             a_am_owned[i] = a_am[i];
           a_am_owned.compress(VectorOperation::insert);
           mass.vmult(m_a, a_am_owned);
-          Vector<double> ma(u.size());
+          ma = 0;
           for (const auto i : owned)
             ma[i] = m_a[i];
-          if (Utilities::MPI::n_mpi_processes(comm) > 1)
-            Utilities::MPI::sum(ArrayView<const double>(ma.begin(), ma.size()),
-                                comm,
-                                make_array_view(ma));
+          sum_over_ranks(ma, comm);
           r = f_ext;
           r -= f_int;
           r -= ma;
@@ -200,11 +207,7 @@ namespace ifem
                              std::to_string(solid.time));
           if (residual <= parameters.tolerance)
             {
-              u = u_new;
-              a = a_new;
-              v = v_old;
-              v.add(dt * (1 - gamma), a_old, dt * gamma, a_new);
-              solid.time += dt;
+              accept();
               return it;
             }
           if (it == parameters.max_iterations)
@@ -215,15 +218,7 @@ namespace ifem
           if (it > 0 && du.l2_norm() <= parameters.tolerance * u_new.l2_norm())
             {
               // at the round-off floor of the residual: accept with this update
-              a_new = u_new;
-              a_new -= u_old;
-              a_new.add(-dt, v_old, -dt * dt * (0.5 - beta), a_old);
-              a_new /= beta * dt * dt;
-              u = u_new;
-              a = a_new;
-              v = v_old;
-              v.add(dt * (1 - gamma), a_old, dt * gamma, a_new);
-              solid.time += dt;
+              accept();
               return it + 1;
             }
         }

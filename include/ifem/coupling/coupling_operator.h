@@ -118,7 +118,7 @@ namespace ifem
       /** (Re)inserts all points as particles by a global search. */
       void
       insert(const std::vector<Point<dim>> &points);
-      /** Stops the run if a particle was lost, naming it. */
+      /** Stops the run, naming the first point that is not a particle of any rank. */
       void
       check_all_particles_found(const std::vector<Point<dim>> &points);
 
@@ -130,7 +130,6 @@ namespace ifem
       Particles::ParticleHandler<dim>            particles;
       std::vector<std::vector<BoundingBox<dim>>> global_boxes;
       unsigned int                               n_solid_points = 0;
-      std::vector<unsigned int>                  lost;
 
       // Phi in compressed rows: the local particles' ids and their (node, weight) pairs
       std::vector<unsigned int>                    row_ids;

@@ -56,6 +56,13 @@ namespace ifem
         return {cell_nodes.data() + cell_offsets[c], cell_offsets[c + 1] - cell_offsets[c]};
       }
 
+      /** The kernel's reach for a point in the locally owned cell with active index @p c. */
+      const Tensor<1, dim> &
+      reach(const unsigned int c) const
+      {
+        return cell_reach[c];
+      }
+
       /** For the cell with active index @p c: its own velocity nodes, by base index. */
       ArrayView<const unsigned int>
       own_nodes(const unsigned int c) const
@@ -74,11 +81,12 @@ namespace ifem
       std::vector<std::array<types::global_dof_index, dim>> dofs;
 
     private:
-      IndexSet                  relevant;
-      std::vector<unsigned int> cell_offsets;
-      std::vector<unsigned int> cell_nodes;
-      unsigned int              nodes_per_cell = 0;
-      std::vector<unsigned int> own_cell_nodes;
+      IndexSet                    relevant;
+      std::vector<unsigned int>   cell_offsets;
+      std::vector<unsigned int>   cell_nodes;
+      unsigned int                nodes_per_cell = 0;
+      std::vector<unsigned int>   own_cell_nodes;
+      std::vector<Tensor<1, dim>> cell_reach; ///< computed once, per locally owned cell
     };
   } // namespace coupling
 } // namespace ifem

@@ -218,13 +218,6 @@ namespace ifem
       deformed_mapping() const;
 
     private:
-      /** Sums a vector over the ranks (each rank integrated its own cells). */
-      void
-      sum_over_ranks(Vector<double> &v) const;
-      /** Throws RunAborted on every rank if @p message is non-empty on any. */
-      void
-      stop_if_any_rank_failed(const std::string &message) const;
-
       MPI_Comm                             communicator;
       parallel::shared::Triangulation<dim> triangulation;
       FESystem<dim>                        fe;
