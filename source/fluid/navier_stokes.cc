@@ -216,6 +216,7 @@ namespace ifem
         }
 
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);
+      ghosted_force.reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
       for (auto &w : work)
         w.reinit(locally_owned_dofs, mpi_communicator);
       for (auto *v : {&present_solution,
@@ -584,6 +585,56 @@ namespace ifem
       if (assemble_pressure_laplace)
         pressure_laplace_matrix.compress(VectorOperation::add);
       system_rhs.compress(VectorOperation::add);
+
+      if (nodal_force)
+        {
+          // condense: the hanging nodes' share goes to their masters, Dirichlet rows get 0
+          ghosted_force = *nodal_force;
+          zero_constraints.condense(ghosted_force, work[2]);
+          system_rhs += work[2];
+        }
+    }
+
+
+
+    template <int dim>
+    typename NavierStokes<dim>::State
+    NavierStokes<dim>::get_state() const
+    {
+      State state;
+      state.present = present_solution;
+      state.old     = old_solution;
+      state.time    = current_time;
+      state.last_dt = last_dt;
+      state.n_steps = n_steps_taken;
+      return state;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_state(const State &state)
+    {
+      present_solution = state.present;
+      old_solution     = state.old;
+      current_time     = state.time;
+      last_dt          = state.last_dt;
+      n_steps_taken    = state.n_steps;
+      boundary_conditions.set_time(current_time);
+      make_constraints();
+      accept_solution();
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::copy_solution(TrilinosWrappers::MPI::Vector &owned) const
+    {
+      if (owned.size() != dof_handler.n_dofs())
+        owned.reinit(locally_owned_dofs, mpi_communicator);
+      owned = solution();
     }
 
 

@@ -10,6 +10,8 @@
 #include <ifem/fluid/fluid_parameters.h>
 #include <ifem/ifem/application.h>
 #include <ifem/ifem/fluid_scene.h>
+#include <ifem/ifem/ifem_parameters.h>
+#include <ifem/ifem/ifem_scene.h>
 #include <ifem/ifem/run_options.h>
 #include <ifem/ifem/scene_parameters.h>
 #include <ifem/ifem/solid_scene.h>
@@ -57,6 +59,7 @@ namespace ifem
       solid::MaterialParameters::declare_parameters(prm);
       solid::SolidParameters::declare_parameters(prm);
       coupling::CouplingParameters::declare_parameters(prm);
+      IFEMParameters::declare_parameters(prm);
     }
 
     /** "A/B/entry=value" as parameter-file text. */
@@ -187,7 +190,14 @@ namespace ifem
         output_error = Utilities::MPI::broadcast(MPI_COMM_WORLD, output_error, 0);
         IFEM_CHECK_INPUT(output_error.empty(), output_error);
 
-        if (scene.kind == "solid")
+        if (scene.kind == "ifem")
+          {
+            if (scene.dimension == 2)
+              IFEMScene<2>(prm, scene, options).run();
+            else
+              IFEMScene<3>(prm, scene, options).run();
+          }
+        else if (scene.kind == "solid")
           {
             if (scene.dimension == 2)
               SolidScene<2>(prm, scene, options).run();

@@ -5,8 +5,10 @@
 #include <ifem/base/input_error.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/fluid_scene.h>
+#include <ifem/ifem/fluid_setup.h>
 #include <ifem/io/csv_table.h>
 #include <ifem/io/output_series.h>
+#include <ifem/ifem/timed_run.h>
 
 #include <cmath>
 #include <iomanip>
@@ -70,24 +72,9 @@ namespace ifem
   void
   FluidScene<dim>::run_cycle(const unsigned int cycle)
   {
-    // The timer must not outlive an exception (its destructor communicates), so errors
-    // are rethrown after it is gone.
-    std::exception_ptr error;
-    {
-      TimerOutput timer(mpi_communicator, pcout, TimerOutput::never, TimerOutput::wall_times);
-      try
-        {
-          run_cycle(cycle, timer);
-        }
-      catch (...)
-        {
-          error = std::current_exception();
-        }
-      if (!error && options.print_timing)
-        timer.print_summary();
-    }
-    if (error)
-      std::rethrow_exception(error);
+    run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
+      run_cycle(cycle, timer);
+    });
   }
 
 
@@ -106,45 +93,16 @@ namespace ifem
     boundary_conditions.set_time(scene.start_time);
     fluid::NavierStokes<dim> fluid(triangulation, fluid_parameters, boundary_conditions, timer);
     fluid.setup(scene.start_time);
-    if (!fluid_parameters.initial_velocity.empty())
-      {
-        IFEM_CHECK_INPUT(
-          Utilities::split_string_list(fluid_parameters.initial_velocity, ';').size() == dim,
-          "Fluid/Initial velocity: expected " + std::to_string(dim) +
-            " expressions separated by ';'");
-        auto v0 = make_parsed_function<dim>(fluid_parameters.initial_velocity + ";0",
-                                            dim + 1,
-                                            boundary_conditions.constants(),
-                                            "Fluid/Initial velocity");
-        v0->set_time(scene.start_time);
-        fluid.set_initial_velocity(*v0);
-      }
+    apply_initial_velocity(fluid, fluid_parameters, boundary_conditions, scene.start_time);
 
-    const auto  n_fields           = fluid.n_dofs_per_field();
-    const bool  steady             = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
-    const char *scheme_names[]     = {"steady", "backward Euler", "BDF2"};
-    const char *convection_names[] = {"none (Stokes)", "Newton", "Oseen", "IMEX"};
-    pcout << "Fluid"
-          << (scene.convergence_cycles > 1 ? " (cycle " + std::to_string(cycle) + ")" : "")
-          << ": " << triangulation.n_global_active_cells() << " cells, " << fluid.n_dofs()
-          << " DoFs (" << n_fields.first << " velocity + " << n_fields.second << " pressure), Q"
-          << fluid_parameters.velocity_degree << "/Q" << fluid_parameters.velocity_degree - 1
-          << ", " << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n"
-          << "  time scheme: " << scheme_names[static_cast<int>(fluid_parameters.time_scheme)]
-          << ", convection: " << convection_names[static_cast<int>(fluid_parameters.convection)]
-          << ", linear solver: "
-          << (fluid_parameters.linear_solver == fluid::LinearSolver::direct ? "direct" :
-                                                                              "FGMRES")
-          << "\n";
-    {
-      std::set<types::boundary_id> ids;
-      for (const auto id : triangulation.get_boundary_ids())
-        ids.insert(id);
-      ids = Utilities::MPI::compute_set_union(ids, mpi_communicator);
-      pcout << boundary_conditions.describe(ids);
-      if (fluid.pressure_is_pinned())
-        pcout << "  velocity prescribed on the whole boundary: pressure normalised to mean 0\n";
-    }
+    const bool steady = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
+    pcout << describe_fluid(fluid,
+                            fluid_parameters,
+                            triangulation,
+                            boundary_conditions,
+                            scene.convergence_cycles > 1 ?
+                              "Fluid (cycle " + std::to_string(cycle) + ")" :
+                              "Fluid");
 
     // Output: only the last cycle writes files
     const bool         last_cycle = cycle + 1 == scene.convergence_cycles;

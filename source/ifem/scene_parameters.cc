@@ -1,6 +1,8 @@
 #include <ifem/base/input_error.h>
 #include <ifem/ifem/scene_parameters.h>
 
+#include <deal.II/base/utilities.h>
+
 namespace ifem
 {
   void
@@ -11,10 +13,11 @@ namespace ifem
       prm.declare_entry("Dimension", "2", Patterns::Integer(2, 3), "Space dimension, 2 or 3.");
       prm.declare_entry("Kind",
                         "fluid",
-                        Patterns::Selection("fluid|solid"),
+                        Patterns::Selection("fluid|solid|ifem"),
                         "What the scene builds and solves. fluid: Navier-Stokes alone on "
                         "the Fluid grid; solid: the Lagrangian solid alone on the Solid grid "
-                        "(static or dynamic, for verification).");
+                        "(static or dynamic, for verification); ifem: the solid immersed in "
+                        "the fluid, coupled by the kernel of 'Coupling' (the paper's IFEM).");
     }
     prm.leave_subsection();
 
@@ -43,6 +46,13 @@ namespace ifem
                         "10",
                         Patterns::Integer(0),
                         "Time steps between progress lines; 0: none.");
+      prm.declare_entry("Fields",
+                        "fluid, solid, particles",
+                        Patterns::MultipleSelection("fluid|solid|particles"),
+                        "IFEM scenes: which VTU series to write at each output step (fluid: "
+                        "velocity, pressure, vorticity; solid: the deformed solid with its "
+                        "stresses; particles: the solid points with velocity and force). A "
+                        "field that is not written is not computed.");
       prm.declare_entry("Subdivisions",
                         "0",
                         Patterns::Integer(0, 8),
@@ -103,6 +113,9 @@ namespace ifem
     output_interval   = prm.get_integer("Interval");
     progress_interval = prm.get_integer("Progress interval");
     subdivisions      = prm.get_integer("Subdivisions");
+    output_fields.clear();
+    for (const auto &f : Utilities::split_string_list(prm.get("Fields")))
+      output_fields.insert(f);
     prm.leave_subsection();
 
     prm.enter_subsection("Verification");

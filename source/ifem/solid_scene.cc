@@ -4,6 +4,7 @@
 #include <ifem/ifem/solid_scene.h>
 #include <ifem/io/csv_table.h>
 #include <ifem/io/output_series.h>
+#include <ifem/ifem/timed_run.h>
 #include <ifem/solid/lagrangian_solid.h>
 #include <ifem/solid/structural_solver.h>
 
@@ -35,22 +36,9 @@ namespace ifem
   void
   SolidScene<dim>::run()
   {
-    std::exception_ptr error;
-    {
-      TimerOutput timer(mpi_communicator, pcout, TimerOutput::never, TimerOutput::wall_times);
-      try
-        {
-          run(timer);
-        }
-      catch (...)
-        {
-          error = std::current_exception();
-        }
-      if (!error && options.print_timing)
-        timer.print_summary();
-    }
-    if (error)
-      std::rethrow_exception(error);
+    run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
+      run(timer);
+    });
   }
 
 

@@ -15,7 +15,9 @@
 #include <ifem/base/input_error.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace ifem
@@ -179,6 +181,53 @@ namespace ifem
       for (unsigned int c = 0; c < dim; ++c)
         x[c] += displacement[node_to_dofs[n][c]];
       return x;
+    }
+
+
+
+    template <int dim>
+    std::vector<unsigned int>
+    LagrangianSolid<dim>::boundary_nodes(const std::vector<types::boundary_id> &ids,
+                                         const std::string                     &entry) const
+    {
+      const auto mesh_ids = triangulation.get_boundary_ids();
+      for (const auto id : ids)
+        IFEM_CHECK_INPUT(std::find(mesh_ids.begin(), mesh_ids.end(), id) != mesh_ids.end(),
+                         entry + ": the solid mesh has no boundary id " + std::to_string(id));
+      const std::set<types::boundary_id> id_set(ids.begin(), ids.end());
+      // the shared triangulation knows every cell: the result is the same on every rank
+      std::set<unsigned int>               nodes;
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_face());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && id_set.count(face->boundary_id()))
+            {
+              face->get_dof_indices(dofs);
+              for (const auto d : dofs)
+                nodes.insert(dof_to_node[d]);
+            }
+      return {nodes.begin(), nodes.end()};
+    }
+
+
+
+    template <int dim>
+    double
+    LagrangianSolid<dim>::current_volume() const
+    {
+      const FEValuesExtractors::Vector displacements(0);
+      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
+      std::vector<Tensor<2, dim>> grad_u(quadrature.size());
+      double                      volume = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[displacements].get_function_gradients(displacement, grad_u);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              volume += determinant(unit_symmetric_tensor<dim>() + grad_u[q]) * fe_values.JxW(q);
+          }
+      return Utilities::MPI::sum(volume, communicator);
     }
 
 

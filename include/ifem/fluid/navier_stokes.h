@@ -93,6 +93,53 @@ namespace ifem
       unsigned int
       advance(const double dt);
 
+      /**
+       * A nodal force (one entry per DoF, owned entries, no ghosts) that is added to the
+       * right-hand side of the momentum equation in every following step, until it is set
+       * to nullptr: the immersed solid's spread interaction force (Eq. 23b, 23c). Its
+       * entries on hanging nodes are condensed onto their masters and those on Dirichlet
+       * DoFs dropped, so that b . v is the same for every v that satisfies the constraints.
+       * The vector must live as long as it is set. The matrix is not touched.
+       */
+      void
+      set_nodal_force(const TrilinosWrappers::MPI::Vector *force)
+      {
+        nodal_force = force;
+      }
+
+      /**
+       * The state a time step starts from: the solution and its history. A copy is
+       * enough to take a step back (the IFEM solver does when its guards fail) or to
+       * restart a run.
+       */
+      struct State
+      {
+        TrilinosWrappers::MPI::Vector present; ///< ghosted
+        TrilinosWrappers::MPI::Vector old;     ///< ghosted
+        double                        time    = 0;
+        double                        last_dt = 0;
+        unsigned int                  n_steps = 0;
+      };
+
+      /** The current state (copies). */
+      State
+      get_state() const;
+
+      /** Returns to @p state (taken from this object, or of the same mesh and numbering). */
+      void
+      set_state(const State &state);
+
+      /** The velocity and pressure without ghost entries (a copy). */
+      void
+      copy_solution(TrilinosWrappers::MPI::Vector &owned) const;
+
+      /** The locally owned DoFs (for vectors of the same layout as the solution). */
+      const IndexSet &
+      locally_owned_dofs_set() const
+      {
+        return locally_owned_dofs;
+      }
+
       /** The time of the current solution. */
       double
       time() const
@@ -275,6 +322,8 @@ namespace ifem
       std::unique_ptr<FunctionParser<dim>> body_force;
 
       TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
+      const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
+      mutable TrilinosWrappers::MPI::Vector ghosted_force; ///< nodal_force with ghosts
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
 

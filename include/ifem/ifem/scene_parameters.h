@@ -2,6 +2,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <set>
 #include <string>
 
 namespace ifem
@@ -32,6 +33,7 @@ namespace ifem
     unsigned int output_interval   = 10; ///< steps between VTU outputs; 0: none
     unsigned int progress_interval = 10;
     unsigned int subdivisions      = 0; ///< of each cell in the VTU output; 0: the degree
+    std::set<std::string> output_fields; ///< IFEM: "fluid", "solid", "particles"
 
     std::string  exact_solution;             ///< dim+1 expressions, empty: none
     unsigned int convergence_cycles = 1;     ///< runs on successively refined meshes

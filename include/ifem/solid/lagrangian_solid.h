@@ -79,6 +79,13 @@ namespace ifem
       /** Current position x = X + u of node @p n. */
       Point<dim>
       current_node(const unsigned int n) const;
+      /** The nodes on the boundaries with the ids @p ids (InputError naming @p entry if an
+       * id is not a boundary id of the solid mesh). */
+      std::vector<unsigned int>
+      boundary_nodes(const std::vector<types::boundary_id> &ids, const std::string &entry) const;
+      /** The area (2D) or volume (3D) of the current configuration, integral of J dX. */
+      double
+      current_volume() const;
       /** The smallest and largest cell diameter of the reference mesh. */
       std::pair<double, double>
       cell_size_range() const;

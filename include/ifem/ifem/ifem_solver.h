@@ -1,0 +1,157 @@
+#pragma once
+
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <ifem/coupling/coupling_operator.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/ifem/ifem_parameters.h>
+#include <ifem/solid/lagrangian_solid.h>
+
+#include <utility>
+#include <vector>
+
+namespace ifem
+{
+  /**
+   * The time loop of the immersed finite element method (Section 2.6 of the paper): the
+   * fluid fills the whole box, the solid computes its interaction force and moves with the
+   * fluid's velocity. One step n -> n+1 is
+   *
+   *   (2) compute_interaction_force()  Eq. 23a, at the solid's nodes (doc/ifem.md for signs)
+   *   (3) spread_interaction_force()   Eq. 23b, onto the fluid's velocity nodes
+   *   (4) solve_fluid()                Eq. 23c, 23d
+   *   (5) interpolate_velocity()       Eq. 23e, to the solid's nodes
+   *   (6) update_positions()           Eq. 23f, and the particles re-sorted
+   *
+   * advance() takes one step. It computes the force of the next step right after the
+   * update, so that an inverted element or a solid node outside the fluid is found in the
+   * step that caused it; the step is then undone (fluid, solid and particles go back to
+   * the state the step started from) and RunAborted is thrown, so that the caller can
+   * write the last good state.
+   *
+   * The solid points of the coupling are the solid's nodes, in node order; the solid's
+   * nodal vectors are indexed by DoF, the coupling's by dim * node + component.
+   */
+  template <int dim>
+  class IFEMSolver
+  {
+  public:
+    /** What the solver needs of the physics that is not in IFEMParameters. */
+    struct Physics
+    {
+      double                    fluid_density   = 1;
+      double                    fluid_viscosity = 1;
+      std::vector<double>       gravity;        ///< empty: no gravity term
+      std::vector<unsigned int> tethered_nodes; ///< held by tether springs
+    };
+
+    /** The objects must outlive the solver. */
+    IFEMSolver(fluid::NavierStokes<dim>        &fluid,
+               solid::LagrangianSolid<dim>     &solid,
+               coupling::CouplingOperator<dim> &coupling,
+               const IFEMParameters            &parameters,
+               const Physics                   &physics,
+               TimerOutput                     &timer);
+
+    /**
+     * Step (1): puts the solid's nodes as particles on the fluid mesh, takes the solid's
+     * velocity from the fluid (Eq. 23e) and computes the first interaction force.
+     */
+    void
+    initialise();
+
+    /** One step of length @p dt (steps 2-6); RunAborted leaves the state of its start. */
+    void
+    advance(const double dt);
+
+    double
+    time() const
+    {
+      return fluid.time();
+    }
+
+    /** The interaction force F_I of the next step, dim * node + component. */
+    const Vector<double> &
+    point_force() const
+    {
+      return force_at_points;
+    }
+    /** The solid's nodal velocity, dim * node + component. */
+    const Vector<double> &
+    point_velocity() const
+    {
+      return velocity_at_points;
+    }
+    /** The nodes' lumped masses, per DoF of the solid. */
+    const Vector<double> &
+    lumped_mass() const
+    {
+      return mass;
+    }
+
+    /**
+     * The power of the last step's coupling: sum_I F_I . v_I (what the solid gives) and
+     * b . v (what the fluid receives, b the spread force); computed when
+     * IFEM/Check power identity is set, otherwise zeros.
+     */
+    std::pair<double, double>
+    power() const
+    {
+      return last_power;
+    }
+
+    /** Everything a step starts from (for undoing a step, or a restart). */
+    struct State
+    {
+      typename fluid::NavierStokes<dim>::State fluid;
+      Vector<double>                            displacement;
+      Vector<double>                            velocity;
+      Vector<double>                            old_velocity;
+      Vector<double>                            force; ///< F_I of the next step, per DoF
+    };
+    State
+    get_state() const;
+    void
+    set_state(const State &state);
+
+  private:
+    /** Eq. 23a (step 2) with the tethers, at the current configuration; @p dt is the
+     * step that led to it (for the acceleration; 0: none yet). */
+    void
+    compute_interaction_force(const double dt);
+    /** Eq. 23b (step 3): b = Phi^T F, handed to the fluid as its nodal force. */
+    void
+    spread_interaction_force();
+    /** Eq. 23c, 23d (step 4). */
+    void
+    solve_fluid(const double dt);
+    /** Eq. 23e (step 5); also the power of the step when asked for. */
+    void
+    interpolate_velocity();
+    /** Eq. 23f (step 6): x^{n+1} = x^n + dt v^{n+1}, the particles moved. */
+    void
+    update_positions(const double dt);
+
+    std::vector<Point<dim>>
+    current_points() const;
+
+    fluid::NavierStokes<dim>        &fluid;
+    solid::LagrangianSolid<dim>     &solid;
+    coupling::CouplingOperator<dim> &coupling;
+    const IFEMParameters            &parameters;
+    const Physics                    physics;
+    TimerOutput                     &timer;
+
+    Vector<double> mass;                ///< lumped, per DoF
+    Vector<double> old_velocity;        ///< v^{n-1}, per DoF
+    Vector<double> force;               ///< F_I, per DoF
+    Vector<double> force_at_points;     ///< F_I, per point
+    Vector<double> velocity_at_points;  ///< v_I, per point
+    TrilinosWrappers::MPI::Vector spread_force;   ///< b, owned fluid vector
+    TrilinosWrappers::MPI::Vector owned_solution; ///< v^{n+1} without ghosts
+    std::pair<double, double>     last_power = {0, 0};
+  };
+} // namespace ifem

@@ -1,0 +1,93 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/base/parsed_function.h>
+#include <ifem/ifem/fluid_setup.h>
+
+#include <set>
+#include <sstream>
+
+namespace ifem
+{
+  template <int dim>
+  void
+  apply_initial_velocity(fluid::NavierStokes<dim>             &fluid,
+                         const fluid::FluidParameters         &parameters,
+                         const fluid::BoundaryConditions<dim> &boundary_conditions,
+                         const double                          start_time)
+  {
+    if (parameters.initial_velocity.empty())
+      return;
+    IFEM_CHECK_INPUT(Utilities::split_string_list(parameters.initial_velocity, ';').size() ==
+                       dim,
+                     "Fluid/Initial velocity: expected " + std::to_string(dim) +
+                       " expressions separated by ';'");
+    auto v0 = make_parsed_function<dim>(parameters.initial_velocity + ";0",
+                                        dim + 1,
+                                        boundary_conditions.constants(),
+                                        "Fluid/Initial velocity");
+    v0->set_time(start_time);
+    fluid.set_initial_velocity(*v0);
+  }
+
+
+
+  template <int dim>
+  std::string
+  describe_fluid(const fluid::NavierStokes<dim>                  &fluid,
+                 const fluid::FluidParameters                    &parameters,
+                 const parallel::distributed::Triangulation<dim> &triangulation,
+                 const fluid::BoundaryConditions<dim>            &boundary_conditions,
+                 const std::string                               &title)
+  {
+    const auto         n_fields           = fluid.n_dofs_per_field();
+    const char        *scheme_names[]     = {"steady", "backward Euler", "BDF2"};
+    const char        *convection_names[] = {"none (Stokes)", "Newton", "Oseen", "IMEX"};
+    const MPI_Comm     comm               = triangulation.get_communicator();
+    std::ostringstream out;
+    out << title << ": " << triangulation.n_global_active_cells() << " cells, "
+        << fluid.n_dofs() << " DoFs (" << n_fields.first << " velocity + " << n_fields.second
+        << " pressure), Q" << parameters.velocity_degree << "/Q"
+        << parameters.velocity_degree - 1 << ", " << Utilities::MPI::n_mpi_processes(comm)
+        << " MPI rank(s)\n"
+        << "  time scheme: " << scheme_names[static_cast<int>(parameters.time_scheme)]
+        << ", convection: " << convection_names[static_cast<int>(parameters.convection)]
+        << ", linear solver: "
+        << (parameters.linear_solver == fluid::LinearSolver::direct ? "direct" : "FGMRES")
+        << "\n";
+    std::set<types::boundary_id> ids;
+    for (const auto id : triangulation.get_boundary_ids())
+      ids.insert(id);
+    ids = Utilities::MPI::compute_set_union(ids, comm);
+    out << boundary_conditions.describe(ids);
+    if (fluid.pressure_is_pinned())
+      out << "  velocity prescribed on the whole boundary: pressure normalised to mean 0\n";
+    return out.str();
+  }
+
+
+
+  template void
+  apply_initial_velocity(fluid::NavierStokes<2> &,
+                         const fluid::FluidParameters &,
+                         const fluid::BoundaryConditions<2> &,
+                         const double);
+  template void
+  apply_initial_velocity(fluid::NavierStokes<3> &,
+                         const fluid::FluidParameters &,
+                         const fluid::BoundaryConditions<3> &,
+                         const double);
+  template std::string
+  describe_fluid(const fluid::NavierStokes<2> &,
+                 const fluid::FluidParameters &,
+                 const parallel::distributed::Triangulation<2> &,
+                 const fluid::BoundaryConditions<2> &,
+                 const std::string &);
+  template std::string
+  describe_fluid(const fluid::NavierStokes<3> &,
+                 const fluid::FluidParameters &,
+                 const parallel::distributed::Triangulation<3> &,
+                 const fluid::BoundaryConditions<3> &,
+                 const std::string &);
+} // namespace ifem

@@ -1,0 +1,68 @@
+#include <ifem/ifem/ifem_parameters.h>
+
+namespace ifem
+{
+  void
+  IFEMParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("IFEM");
+    {
+      prm.declare_entry(
+        "Artificial fluid viscous stress",
+        "false",
+        Patterns::Bool(),
+        "Subtract the viscous stress of the artificial fluid inside the solid from the "
+        "interaction force (the -sigma_ij,j term of Eq. 23a, pressure excluded), computed "
+        "from the solid's interpolated velocity. false leaves the fluid's viscosity acting "
+        "inside the solid in addition to its elasticity (negligible when the solid's stress "
+        "dominates, as for the paper's disk and leaflet). The term is explicit and "
+        "anti-diffusive: see doc/ifem.md before switching it on.");
+      prm.declare_entry(
+        "Tether frequency",
+        "0",
+        Patterns::Double(0),
+        "The nodes on 'Solid/Fixed boundary ids' are held at their reference positions by "
+        "tether springs (as the paper's leaflet is): F_I += -k_I (x_I - X_I) - c_I v_I with "
+        "k_I = m_I omega^2 and c_I = 2 zeta omega m_I (m_I the node's lumped mass), so that "
+        "omega [rad/s] and zeta below do not depend on the mesh. The tethers are explicit: "
+        "omega dt must stay below the bound the start-up report prints. Required (> 0) when "
+        "fixed boundary ids are given.");
+      prm.declare_entry("Tether damping ratio",
+                        "1",
+                        Patterns::Double(0),
+                        "zeta of the tether springs (1: critically damped).");
+      prm.declare_entry(
+        "Time step bound constant",
+        "0.5",
+        Patterns::Double(0),
+        "C of the estimate dt < C h_s sqrt(rho_s / M) of the explicit coupling's stability "
+        "bound (Remark v; h_s the smallest solid node spacing, M the solid's p-wave "
+        "modulus). The start-up report prints the bound and warns when the time step "
+        "exceeds it.");
+      prm.declare_entry("Check power identity",
+                        "false",
+                        Patterns::Bool(),
+                        "Every step, compute the power the solid gives, sum_I F_I . v_I, and "
+                        "the power the fluid receives, b . v (b the spread force), and write "
+                        "both to the CSV series (they agree to round-off: spreading is the "
+                        "transpose of interpolation).");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  IFEMParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("IFEM");
+    {
+      artificial_fluid_viscous_stress = prm.get_bool("Artificial fluid viscous stress");
+      tether_frequency                = prm.get_double("Tether frequency");
+      tether_damping_ratio            = prm.get_double("Tether damping ratio");
+      time_step_bound_constant        = prm.get_double("Time step bound constant");
+      check_power_identity            = prm.get_bool("Check power identity");
+    }
+    prm.leave_subsection();
+  }
+} // namespace ifem

@@ -1,0 +1,237 @@
+#include <ifem/base/input_error.h>
+#include <ifem/ifem/ifem_solver.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace ifem
+{
+  template <int dim>
+  IFEMSolver<dim>::IFEMSolver(fluid::NavierStokes<dim>        &fluid,
+                              solid::LagrangianSolid<dim>     &solid,
+                              coupling::CouplingOperator<dim> &coupling,
+                              const IFEMParameters            &parameters,
+                              const Physics                   &physics,
+                              TimerOutput                     &timer)
+    : fluid(fluid)
+    , solid(solid)
+    , coupling(coupling)
+    , parameters(parameters)
+    , physics(physics)
+    , timer(timer)
+  {
+    const MPI_Comm comm = fluid.get_dof_handler().get_communicator();
+    spread_force.reinit(fluid.locally_owned_dofs_set(), comm);
+    owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
+  }
+
+
+
+  template <int dim>
+  std::vector<Point<dim>>
+  IFEMSolver<dim>::current_points() const
+  {
+    std::vector<Point<dim>> points(solid.n_nodes());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      points[n] = solid.current_node(n);
+    return points;
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::initialise()
+  {
+    {
+      TimerOutput::Scope scope(timer, "ifem: set-up");
+      mass = solid.lumped_mass();
+      coupling.reinit(current_points());
+    }
+    solid.time = fluid.time();
+    interpolate_velocity();
+    old_velocity = solid.velocity;
+    compute_interaction_force(0);
+    last_power = {0, 0};
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::compute_interaction_force(const double dt)
+  {
+    TimerOutput::Scope scope(timer, "ifem: force (23a)");
+    // a_I = (v^n - v^{n-1}) / dt
+    Vector<double> acceleration(solid.velocity);
+    acceleration -= old_velocity;
+    if (dt > 0)
+      acceleration /= dt;
+    solid.interaction_force(solid.displacement,
+                            solid.velocity,
+                            acceleration,
+                            mass,
+                            physics.gravity,
+                            physics.fluid_density,
+                            parameters.artificial_fluid_viscous_stress ?
+                              physics.fluid_viscosity :
+                              0.,
+                            force);
+
+    // tethers: F_I += -k_I (x_I - X_I) - c_I v_I, k_I = m_I omega^2, c_I = 2 zeta omega m_I
+    const double omega = parameters.tether_frequency;
+    for (const auto n : physics.tethered_nodes)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          const auto d = solid.node_dofs(n)[c];
+          force[d] -= mass[d] * omega *
+                      (omega * solid.displacement[d] +
+                       2 * parameters.tether_damping_ratio * solid.velocity[d]);
+        }
+
+    force_at_points.reinit(dim * solid.n_nodes());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        force_at_points[dim * n + c] = force[solid.node_dofs(n)[c]];
+    if (!std::isfinite(force_at_points.l2_norm()))
+      {
+        std::ostringstream message;
+        message << "the interaction force is not finite at t = " << fluid.time();
+        throw RunAborted(message.str());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::spread_interaction_force()
+  {
+    TimerOutput::Scope scope(timer, "ifem: spread (23b)");
+    spread_force = 0;
+    coupling.spread(force_at_points, spread_force);
+    fluid.set_nodal_force(&spread_force);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::solve_fluid(const double dt)
+  {
+    // the fluid's own timer sections split this into assembly and solve
+    fluid.advance(dt);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::interpolate_velocity()
+  {
+    TimerOutput::Scope scope(timer, "ifem: interpolate (23e)");
+    fluid.copy_solution(owned_solution);
+    coupling.interpolate(owned_solution, velocity_at_points);
+    if (!std::isfinite(velocity_at_points.l2_norm()))
+      {
+        std::ostringstream message;
+        message << "the solid's velocity is not finite at t = " << fluid.time();
+        throw RunAborted(message.str());
+      }
+    if (parameters.check_power_identity)
+      // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
+      last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        solid.velocity[solid.node_dofs(n)[c]] = velocity_at_points[dim * n + c];
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::update_positions(const double dt)
+  {
+    TimerOutput::Scope scope(timer, "ifem: update (23f)");
+    solid.displacement.add(dt, solid.velocity);
+    solid.time = fluid.time();
+    try
+      {
+        coupling.move(current_points());
+      }
+    catch (const RunAborted &e)
+      {
+        std::ostringstream message;
+        message << e.what() << " at t = " << fluid.time()
+                << " (solid points are the solid's nodes, in order)";
+        throw RunAborted(message.str());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::advance(const double dt)
+  {
+    const State start = get_state();
+    try
+      {
+        spread_interaction_force();
+        solve_fluid(dt);
+        interpolate_velocity();
+        update_positions(dt);
+        // step (2) of the next step: it finds an inverted element now
+        compute_interaction_force(dt);
+        old_velocity = solid.velocity;
+      }
+    catch (const RunAborted &)
+      {
+        set_state(start);
+        throw;
+      }
+  }
+
+
+
+  template <int dim>
+  typename IFEMSolver<dim>::State
+  IFEMSolver<dim>::get_state() const
+  {
+    State state;
+    state.fluid        = fluid.get_state();
+    state.displacement = solid.displacement;
+    state.velocity     = solid.velocity;
+    state.old_velocity = old_velocity;
+    state.force        = force;
+    return state;
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::set_state(const State &state)
+  {
+    fluid.set_state(state.fluid);
+    solid.displacement = state.displacement;
+    solid.velocity     = state.velocity;
+    old_velocity       = state.old_velocity;
+    force              = state.force;
+    solid.time         = fluid.time();
+    coupling.move(current_points());
+    velocity_at_points.reinit(dim * solid.n_nodes());
+    force_at_points.reinit(dim * solid.n_nodes());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          velocity_at_points[dim * n + c] = solid.velocity[solid.node_dofs(n)[c]];
+          force_at_points[dim * n + c]    = force[solid.node_dofs(n)[c]];
+        }
+  }
+
+
+
+  template class IFEMSolver<2>;
+  template class IFEMSolver<3>;
+} // namespace ifem
