@@ -190,3 +190,13 @@ ifem_add_unit_test(NAME coupling_moving ABS 1e-12 REL 1e-10 DEBUG)
 ifem_add_unit_test(NAME coupling_moving NPROC 2 ABS 1e-12 REL 1e-10)
 # --- solid: a Mooney-Rivlin disk (hyper_ball, curved rim) with Newmark's rule
 ifem_add_prm_test(NAME solid_disk_newmark ABS 1e-10 REL 1e-6 DEBUG)
+
+# IFEM scenes (issue 5): rest, the power identity, short runs of the paper's examples,
+# the guards
+ifem_add_prm_test(NAME ifem_neutral_rest ABS 1e-12 DEBUG)
+ifem_add_prm_test(NAME falling_disk_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_short NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_stokes_coarse ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME bad_solid_outside EXIT 1 DEBUG)
+ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)

@@ -83,6 +83,59 @@ namespace ifem
       return text.str();
     }
 
+    /**
+     * Reads @p file into @p prm. An 'include other.prm' line (outside any subsection) reads
+     * that file at that point, its path taken relative to the including file (deal.II's
+     * own include opens it relative to the working directory), so that a scene can build
+     * on a base scene wherever ifem is started, and includes may nest. Messages keep the
+     * line numbers of each file.
+     */
+    void
+    parse_scene_file(ParameterHandler &prm, const std::string &file, const unsigned int depth)
+    {
+      IFEM_CHECK_INPUT(depth < 16, file + ": includes nested too deeply (a cycle?)");
+      std::ifstream in(file);
+      IFEM_CHECK_INPUT(in.good(), "cannot open the scene file '" + file + "'");
+      const std::filesystem::path base = std::filesystem::path(file).parent_path();
+      std::string                 segment, line;
+      unsigned int                line_number = 0, subsection_depth = 0;
+      auto                        flush       = [&]() {
+        std::istringstream text(segment);
+        prm.parse_input(text, file);
+      };
+      while (std::getline(in, line))
+        {
+          ++line_number;
+          std::istringstream words(line.substr(0, line.find('#')));
+          std::string        first;
+          words >> first;
+          if (first == "subsection")
+            ++subsection_depth;
+          else if (first == "end" && subsection_depth > 0)
+            --subsection_depth;
+          if (first != "include")
+            {
+              segment += line + "\n";
+              continue;
+            }
+          IFEM_CHECK_INPUT(subsection_depth == 0,
+                           file + ": line " + std::to_string(line_number) +
+                             ": 'include' is only supported outside subsections");
+          std::string path;
+          std::getline(words >> std::ws, path);
+          path.erase(path.find_last_not_of(" \t\r") + 1);
+          std::filesystem::path p(path);
+          if (p.is_relative())
+            p = base / p;
+          IFEM_CHECK_INPUT(std::filesystem::exists(p),
+                           file + ": line " + std::to_string(line_number) +
+                             ": cannot open the included file '" + p.string() + "'");
+          flush();
+          parse_scene_file(prm, p.string(), depth + 1);
+          segment = std::string(line_number, '\n'); // the next line keeps its number
+        }
+      flush();
+    }
   } // namespace
 
 
@@ -156,7 +209,7 @@ namespace ifem
         }
         try
           {
-            prm.parse_input(scene_file);
+            parse_scene_file(prm, scene_file, 0);
             for (const auto &o : overrides)
               prm.parse_input_from_string(override_as_prm(o), "--set " + o);
           }

@@ -46,7 +46,15 @@ namespace ifem
     {
       TimerOutput::Scope scope(timer, "ifem: set-up");
       mass = solid.lumped_mass();
-      coupling.reinit(current_points());
+      try
+        {
+          coupling.reinit(current_points());
+        }
+      catch (const RunAborted &e)
+        {
+          throw InputError(std::string("Solid grid: ") + e.what() +
+                           " at the start: the solid must lie inside the fluid domain");
+        }
     }
     solid.time = fluid.time();
     interpolate_velocity();

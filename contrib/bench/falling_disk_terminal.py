@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Terminal velocity of the falling disk from an IFEM run's solid_quantities.csv.
+
+Usage: falling_disk_terminal.py CSV [--mu 10] [--t0 0.05]
+
+The centroid velocity of a disk settling in a channel approaches its terminal value
+exponentially (the flow across the channel develops on the viscous time W^2 rho / mu).
+The script takes the samples with t >= t0 whose centre is 2 <= y <= 3 (at least one
+channel width from the end walls), and extrapolates v(t) = v_inf + A q^t by Aitken's
+delta-squared rule on three equally spaced samples (the last one and two earlier ones).
+It prints the last velocity, the extrapolated one, Eq. 24 and the relative errors.
+
+Eq. 24 (Clift et al. 1978, the paper's reference):
+  u_t = (rho_s - rho) g r^2 / (4 mu) (ln(L/r) - 0.9157 + 1.7244 (r/L)^2 - 1.7302 (r/L)^4)
+"""
+import argparse
+import csv
+import math
+import sys
+
+
+def eq24(rho_s, rho, g, r, mu, L):
+    k = r / L
+    bracket = math.log(L / r) - 0.9157 + 1.7244 * k**2 - 1.7302 * k**4
+    return (rho_s - rho) * g * r**2 / (4 * mu) * bracket
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("csv")
+    p.add_argument("--mu", type=float, default=10.0)
+    p.add_argument("--rho-s", type=float, default=3.0)
+    p.add_argument("--rho", type=float, default=1.0)
+    p.add_argument("--g", type=float, default=981.0)
+    p.add_argument("--r", type=float, default=0.25)
+    p.add_argument("--L", type=float, default=1.0, help="half the channel width")
+    p.add_argument("--t0", type=float, default=0.05)
+    a = p.parse_args()
+
+    with open(a.csv) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    window = [r for r in rows if r["time"] >= a.t0 - 1e-12 and 2 <= r["centroid_y"] <= 3]
+    if len(window) < 3:
+        sys.exit("fewer than three samples with t >= t0 and 2 <= y <= 3 in " + a.csv)
+    last = window[-1]
+    t_mid = 0.5 * (window[0]["time"] + last["time"])
+    mid = min(window, key=lambda r: abs(r["time"] - t_mid))
+    first = min(window, key=lambda r: abs(r["time"] - (2 * mid["time"] - last["time"])))
+    v0, v1, v2 = (-r["centroid_vy"] for r in (first, mid, last))
+    denominator = v2 - 2 * v1 + v0
+    v_inf = v2 - (v2 - v1) ** 2 / denominator if abs(denominator) > 1e-14 * abs(v2) else v2
+    ref = eq24(a.rho_s, a.rho, a.g, a.r, a.mu, a.L)
+    print(f"samples t = {first['time']:.4g}, {mid['time']:.4g}, {last['time']:.4g}: "
+          f"v = {v0:.6g}, {v1:.6g}, {v2:.6g}")
+    print(f"terminal velocity: last {v2:.6g}, extrapolated {v_inf:.6g}; Eq. 24 {ref:.6g}")
+    print(f"relative error: last {v2 / ref - 1:+.4%}, extrapolated {v_inf / ref - 1:+.4%}")
+    print(f"Re = rho u d / mu = {a.rho * v_inf * 2 * a.r / a.mu:.4g}")
+
+
+if __name__ == "__main__":
+    main()
