@@ -20,7 +20,7 @@ find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
 
 function(ifem_add_prm_test)
-  cmake_parse_arguments(T "DEBUG" "NAME;NPROC;EXIT;ABS;REL;PRM" "" ${ARGN})
+  cmake_parse_arguments(T "DEBUG" "NAME;NPROC;EXIT;ABS;REL;PRM;SETUP" "" ${ARGN})
   if(NOT T_EXIT)
     set(T_EXIT 0)
   endif()
@@ -56,6 +56,7 @@ function(ifem_add_prm_test)
       COMMAND ${CMAKE_COMMAND}
         -DIFEM=$<TARGET_FILE:${_exe}>
         -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${T_PRM}.prm
+        -DSETUP_PRM=${T_SETUP}
         -DEXPECTED=${_expected}
         -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
         -DNPROC=${T_NPROC}
@@ -200,3 +201,5 @@ ifem_add_prm_test(NAME falling_disk_stokes_coarse ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME bad_solid_outside EXIT 1 DEBUG)
 ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)
+ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)

@@ -10,10 +10,12 @@
 #include <ifem/ifem/ifem_scene.h>
 #include <ifem/ifem/ifem_solver.h>
 #include <ifem/ifem/timed_run.h>
+#include <ifem/io/checkpoint.h>
 #include <ifem/io/csv_table.h>
 #include <ifem/io/output_series.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -240,9 +242,45 @@ namespace ifem
 
     const std::string  &dir     = scene.output_directory;
     const bool          is_root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
-    io::CSVTable        csv(dir + "/solid_quantities.csv", columns, is_root);
+    // a restart continues from the checkpoint: the solver's state and the output series
+    const std::string checkpoint_file = dir + "/checkpoint.bin";
+    const std::array<std::string, 3> series_names = {scene.output_name, "solid", "particles"};
+    const std::vector<double>        signature    = {
+      double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
+      double(fluid.n_dofs()),
+      double(solid.n_dofs()),
+      dt,
+      scene.start_time};
+    unsigned int       first_step = 1;
+    io::CheckpointData resumed;
+    if (scene.resume)
+      {
+        resumed                    = io::CheckpointData::read(checkpoint_file, mpi_communicator);
+        const auto &then = resumed.array("scene/signature");
+        auto describe = [](const std::vector<double> &v) {
+          std::ostringstream d;
+          d << int(v[0]) << " MPI ranks, " << int(v[1]) << " fluid and " << int(v[2])
+            << " solid DoFs, dt = " << v[3] << ", start time " << v[4];
+          return d.str();
+        };
+        IFEM_CHECK_INPUT(then == signature,
+                         "Checkpoint/Resume: " + checkpoint_file +
+                           " was written by another scene (" + describe(then) +
+                           "; this one: " + describe(signature) +
+                           "): resume with the same scene, meshes, time step and number of "
+                           "ranks");
+        solver.load(resumed);
+        first_step = static_cast<unsigned int>(resumed.array("scene/step")[0]) + 1;
+        pcout << "  resumed from " << checkpoint_file << " at step " << first_step - 1
+              << ", t = " << std::setprecision(6) << solver.time() << "\n";
+      }
+
+    io::CSVTable        csv(dir + "/solid_quantities.csv",
+                     columns,
+                     is_root,
+                     scene.resume ? solver.time() : std::numeric_limits<double>::quiet_NaN());
     std::vector<double> qoi;
-    auto                record = [&]() {
+    auto                compute_qoi = [&]() {
       TimerOutput::Scope scope(timer, "ifem: quantities of interest");
       Tensor<1, dim>     x_c, v_c;
       for (unsigned int n = 0; n < solid.n_nodes(); ++n)
@@ -276,6 +314,9 @@ namespace ifem
           qoi.push_back(solver.power().first);
           qoi.push_back(solver.power().second);
         }
+    };
+    auto record = [&]() {
+      compute_qoi();
       csv.add_row(qoi);
     };
 
@@ -284,6 +325,40 @@ namespace ifem
     io::OutputSeries fluid_series(dir, scene.output_name, mpi_communicator);
     io::OutputSeries solid_series(dir, "solid", mpi_communicator);
     io::OutputSeries particle_series(dir, "particles", mpi_communicator);
+    const std::array<io::OutputSeries *, 3> all_series = {&fluid_series,
+                                                          &solid_series,
+                                                          &particle_series};
+    if (scene.resume)
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          const auto &times = resumed.array("series/" + series_names[i] + "/times");
+          const auto  files = Utilities::split_string_list(
+            resumed.texts["series/" + series_names[i] + "/files"], '\n');
+          std::vector<std::pair<double, std::string>> records;
+          for (unsigned int r = 0; r < times.size() && r < files.size(); ++r)
+            records.emplace_back(times[r], files[r]);
+          all_series[i]->restore(records);
+        }
+    auto write_checkpoint = [&](const unsigned int step) {
+      TimerOutput::Scope scope(timer, "output: checkpoint");
+      io::CheckpointData data;
+      data.arrays["scene/signature"] = signature;
+      data.arrays["scene/step"]      = {double(step)};
+      solver.save(data);
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          std::vector<double> times;
+          std::string         files;
+          for (const auto &[t, f] : all_series[i]->get_records())
+            {
+              times.push_back(t);
+              files += (files.empty() ? "" : "\n") + f;
+            }
+          data.arrays["series/" + series_names[i] + "/times"] = times;
+          data.texts["series/" + series_names[i] + "/files"]  = files;
+        }
+      data.write(checkpoint_file, mpi_communicator);
+    };
     auto             write_output = [&]() {
       if (scene.output_interval == 0)
         return;
@@ -344,18 +419,23 @@ namespace ifem
 
     const unsigned int n_steps = static_cast<unsigned int>(
       std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
-    record();
-    write_output();
     auto time_label = [](const double t) {
       std::ostringstream s;
       s << "  t = " << std::setprecision(6) << t << ": ";
       return s.str();
     };
-    print_state(time_label(scene.start_time));
+    if (scene.resume)
+      compute_qoi();
+    else
+      {
+        record();
+        write_output();
+      }
+    print_state(time_label(solver.time()));
     double max_power_mismatch = 0;
     try
       {
-        for (unsigned int step = 1; step <= n_steps; ++step)
+        for (unsigned int step = first_step; step <= n_steps; ++step)
           {
             const double remaining = scene.end_time - solver.time();
             const double used_dt =
@@ -388,6 +468,9 @@ namespace ifem
               }
             if (scene.output_interval && (step % scene.output_interval == 0 || step == n_steps))
               write_output();
+            if (scene.checkpoint_interval &&
+                (step % scene.checkpoint_interval == 0 || step == n_steps))
+              write_checkpoint(step);
           }
       }
     catch (const RunAborted &)

@@ -240,6 +240,52 @@ namespace ifem
 
 
 
+  template <int dim>
+  void
+  IFEMSolver<dim>::save(io::CheckpointData &data) const
+  {
+    const State state = get_state();
+    data.arrays["ifem/fluid present"] = io::gather(state.fluid.present);
+    data.arrays["ifem/fluid old"]     = io::gather(state.fluid.old);
+    data.arrays["ifem/fluid clock"]   = {state.fluid.time,
+                                       state.fluid.last_dt,
+                                       double(state.fluid.n_steps)};
+    data.arrays["ifem/displacement"]  = io::to_std(state.displacement);
+    data.arrays["ifem/velocity"]      = io::to_std(state.velocity);
+    data.arrays["ifem/old velocity"]  = io::to_std(state.old_velocity);
+    data.arrays["ifem/force"]         = io::to_std(state.force);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::load(const io::CheckpointData &data)
+  {
+    State state = get_state(); // for the vectors' layout
+    const auto &present = data.array("ifem/fluid present");
+    const auto &old     = data.array("ifem/fluid old");
+    IFEM_CHECK_INPUT(present.size() == state.fluid.present.size() &&
+                       data.array("ifem/displacement").size() == state.displacement.size(),
+                     "Checkpoint/Resume: the checkpoint's fluid or solid has another size "
+                     "than this scene's (" +
+                       std::to_string(present.size()) + " fluid DoFs in the checkpoint, " +
+                       std::to_string(state.fluid.present.size()) + " here)");
+    io::scatter(present, state.fluid.present);
+    io::scatter(old, state.fluid.old);
+    const auto &clock     = data.array("ifem/fluid clock");
+    state.fluid.time      = clock[0];
+    state.fluid.last_dt   = clock[1];
+    state.fluid.n_steps   = static_cast<unsigned int>(clock[2]);
+    state.displacement    = io::from_std(data.array("ifem/displacement"));
+    state.velocity        = io::from_std(data.array("ifem/velocity"));
+    state.old_velocity    = io::from_std(data.array("ifem/old velocity"));
+    state.force           = io::from_std(data.array("ifem/force"));
+    set_state(state);
+  }
+
+
+
   template class IFEMSolver<2>;
   template class IFEMSolver<3>;
 } // namespace ifem

@@ -61,6 +61,25 @@ namespace ifem
     }
     prm.leave_subsection();
 
+    prm.enter_subsection("Checkpoint");
+    {
+      prm.declare_entry("Interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "IFEM scenes: time steps between checkpoints (and one at the end); "
+                        "0: none. The checkpoint is <Output/Directory>/checkpoint.bin; it is "
+                        "written to checkpoint.bin.new first and then renamed, so that a "
+                        "crash while writing leaves the previous one intact.");
+      prm.declare_entry("Resume",
+                        "false",
+                        Patterns::Bool(),
+                        "IFEM scenes: continue from <Output/Directory>/checkpoint.bin (same "
+                        "scene, same meshes, same number of MPI ranks) to Time/End time; the "
+                        "CSV and PVD series of the earlier run are continued, and the numbers "
+                        "are those of an uninterrupted run.");
+    }
+    prm.leave_subsection();
+
     prm.enter_subsection("Verification");
     {
       prm.declare_entry("Exact solution",
@@ -116,6 +135,11 @@ namespace ifem
     output_fields.clear();
     for (const auto &f : Utilities::split_string_list(prm.get("Fields")))
       output_fields.insert(f);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    checkpoint_interval = prm.get_integer("Interval");
+    resume              = prm.get_bool("Resume");
     prm.leave_subsection();
 
     prm.enter_subsection("Verification");

@@ -8,6 +8,7 @@
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/ifem_parameters.h>
+#include <ifem/io/checkpoint.h>
 #include <ifem/solid/lagrangian_solid.h>
 
 #include <utility>
@@ -116,6 +117,13 @@ namespace ifem
     get_state() const;
     void
     set_state(const State &state);
+
+    /** Adds the state to @p data (a checkpoint), under keys starting with "ifem/". */
+    void
+    save(io::CheckpointData &data) const;
+    /** Returns to the state saved in @p data (same meshes, same number of ranks). */
+    void
+    load(const io::CheckpointData &data);
 
   private:
     /** Eq. 23a (step 2) with the tethers, at the current configuration; @p dt is the

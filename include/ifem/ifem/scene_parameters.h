@@ -35,6 +35,9 @@ namespace ifem
     unsigned int subdivisions      = 0; ///< of each cell in the VTU output; 0: the degree
     std::set<std::string> output_fields; ///< IFEM: "fluid", "solid", "particles"
 
+    unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
+    bool         resume              = false; ///< from <output directory>/checkpoint.bin
+
     std::string  exact_solution;             ///< dim+1 expressions, empty: none
     unsigned int convergence_cycles = 1;     ///< runs on successively refined meshes
     bool         halve_time_step    = false; ///< and with dt halved each cycle

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 #include <fstream>
 #include <string>
 #include <vector>
@@ -16,9 +18,15 @@ namespace ifem
     class CSVTable
     {
     public:
+      /**
+       * With @p resume_after set (a restart at that time), the rows of an existing file up
+       * to that time are kept and the new rows appended after them; otherwise the file is
+       * written anew.
+       */
       CSVTable(const std::string              &filename,
                const std::vector<std::string> &columns,
-               const bool                      active);
+               const bool                      active,
+               const double resume_after = std::numeric_limits<double>::quiet_NaN());
 
       void
       add_row(const std::vector<double> &values);

@@ -33,6 +33,23 @@ namespace ifem
       std::string
       write(const DataOutInterface<dim, spacedim> &data_out, const double time);
 
+      /** The records written so far: (time, PVTU file name). */
+      const std::vector<std::pair<double, std::string>> &
+      get_records() const
+      {
+        return records;
+      }
+
+      /**
+       * Continues the series of an earlier run (a restart): @p earlier are its records; the
+       * next write() numbers its files after them and the PVD lists all of them.
+       */
+      void
+      restore(const std::vector<std::pair<double, std::string>> &earlier)
+      {
+        records = earlier;
+      }
+
       /** The number of records written. */
       unsigned int
       size() const
