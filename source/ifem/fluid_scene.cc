@@ -108,7 +108,11 @@ namespace ifem
     const bool         last_cycle = cycle + 1 == scene.convergence_cycles;
     const std::string &dir        = scene.output_directory;
     const bool         is_root    = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
-    io::OutputSeries   series(dir, scene.output_name, mpi_communicator);
+    io::OutputSeries   series(dir,
+                            scene.output_name,
+                            mpi_communicator,
+                            scene.xdmf_output ? io::OutputSeries::Format::xdmf :
+                                                io::OutputSeries::Format::vtu);
     auto               write_vtu = [&](const double t) {
       if (!last_cycle || scene.output_interval == 0)
         return;

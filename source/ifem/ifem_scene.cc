@@ -322,8 +322,10 @@ namespace ifem
 
     // output series
     const auto &fields = scene.output_fields;
-    io::OutputSeries fluid_series(dir, scene.output_name, mpi_communicator);
-    io::OutputSeries solid_series(dir, "solid", mpi_communicator);
+    const auto format = scene.xdmf_output ? io::OutputSeries::Format::xdmf :
+                                            io::OutputSeries::Format::vtu;
+    io::OutputSeries fluid_series(dir, scene.output_name, mpi_communicator, format);
+    io::OutputSeries solid_series(dir, "solid", mpi_communicator, format);
     io::OutputSeries particle_series(dir, "particles", mpi_communicator);
     const std::array<io::OutputSeries *, 3> all_series = {&fluid_series,
                                                           &solid_series,
@@ -331,13 +333,11 @@ namespace ifem
     if (scene.resume)
       for (unsigned int i = 0; i < 3; ++i)
         {
-          const auto &times = resumed.array("series/" + series_names[i] + "/times");
-          const auto  files = Utilities::split_string_list(
-            resumed.texts["series/" + series_names[i] + "/files"], '\n');
-          std::vector<std::pair<double, std::string>> records;
-          for (unsigned int r = 0; r < times.size() && r < files.size(); ++r)
-            records.emplace_back(times[r], files[r]);
-          all_series[i]->restore(records);
+          const auto it = resumed.texts.find("series/" + series_names[i]);
+          IFEM_CHECK_INPUT(it != resumed.texts.end(),
+                           "Checkpoint/Resume: the checkpoint has no output series '" +
+                             series_names[i] + "'");
+          all_series[i]->restore_state(it->second);
         }
     auto write_checkpoint = [&](const unsigned int step) {
       TimerOutput::Scope scope(timer, "output: checkpoint");
@@ -346,17 +346,7 @@ namespace ifem
       data.arrays["scene/step"]      = {double(step)};
       solver.save(data);
       for (unsigned int i = 0; i < 3; ++i)
-        {
-          std::vector<double> times;
-          std::string         files;
-          for (const auto &[t, f] : all_series[i]->get_records())
-            {
-              times.push_back(t);
-              files += (files.empty() ? "" : "\n") + f;
-            }
-          data.arrays["series/" + series_names[i] + "/times"] = times;
-          data.texts["series/" + series_names[i] + "/files"]  = files;
-        }
+        data.texts["series/" + series_names[i]] = all_series[i]->save_state();
       data.write(checkpoint_file, mpi_communicator);
     };
     auto             write_output = [&]() {
@@ -487,6 +477,16 @@ namespace ifem
       }
 
     print_state(time_label(solver.time()));
+    if (scene.output_interval)
+      {
+        pcout << "  output in " << dir << ":";
+        for (unsigned int i = 0; i < 3; ++i)
+          if (fields.count(i == 0 ? "fluid" : i == 1 ? "solid" : "particles"))
+            pcout << " " << series_names[i]
+                  << (scene.xdmf_output && i < 2 ? ".xdmf" : ".pvd") << " ("
+                  << all_series[i]->size() << " records)";
+        pcout << ", solid_quantities.csv\n";
+      }
     if (ifem_parameters.check_power_identity)
       pcout << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = "
             << std::scientific << std::setprecision(1) << max_power_mismatch

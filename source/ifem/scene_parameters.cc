@@ -53,6 +53,13 @@ namespace ifem
                         "velocity, pressure, vorticity; solid: the deformed solid with its "
                         "stresses; particles: the solid points with velocity and force). A "
                         "field that is not written is not computed.");
+      prm.declare_entry("Format",
+                        "vtu",
+                        Patterns::Selection("vtu|xdmf"),
+                        "vtu: one VTU file per rank and write, with PVTU records and a PVD "
+                        "time series (<name>.pvd); xdmf: one HDF5 file per write, written by "
+                        "all ranks together, and an XDMF time series (<name>.xdmf), better for "
+                        "large runs. Particles are always VTU.");
       prm.declare_entry("Subdivisions",
                         "0",
                         Patterns::Integer(0, 8),
@@ -132,6 +139,7 @@ namespace ifem
     output_interval   = prm.get_integer("Interval");
     progress_interval = prm.get_integer("Progress interval");
     subdivisions      = prm.get_integer("Subdivisions");
+    xdmf_output       = prm.get("Format") == "xdmf";
     output_fields.clear();
     for (const auto &f : Utilities::split_string_list(prm.get("Fields")))
       output_fields.insert(f);

@@ -105,7 +105,11 @@ namespace ifem
         }
     };
 
-    io::OutputSeries series(dir, "solid", mpi_communicator);
+    io::OutputSeries series(dir,
+                            "solid",
+                            mpi_communicator,
+                            scene.xdmf_output ? io::OutputSeries::Format::xdmf :
+                                                io::OutputSeries::Format::vtu);
     auto             write_vtu = [&](const double t) {
       if (scene.output_interval == 0)
         return;

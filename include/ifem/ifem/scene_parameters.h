@@ -34,6 +34,7 @@ namespace ifem
     unsigned int progress_interval = 10;
     unsigned int subdivisions      = 0; ///< of each cell in the VTU output; 0: the degree
     std::set<std::string> output_fields; ///< IFEM: "fluid", "solid", "particles"
+    bool                  xdmf_output = false; ///< XDMF + HDF5 instead of VTU (not particles)
 
     unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
     bool         resume              = false; ///< from <output directory>/checkpoint.bin
