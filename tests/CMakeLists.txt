@@ -205,3 +205,4 @@ ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-
 ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_inverted_stops EXIT 2 ABS 1e-10 REL 1e-5)

@@ -245,6 +245,15 @@ namespace ifem
     // a restart continues from the checkpoint: the solver's state and the output series
     const std::string checkpoint_file = dir + "/checkpoint.bin";
     const std::array<std::string, 3> series_names = {scene.output_name, "solid", "particles"};
+    const std::array<std::string, 3> series_fields = {"fluid", "solid", "particles"};
+    auto                             written_series = [&](const std::string &prefix) {
+      std::string list;
+      for (unsigned int i = 0; i < 3; ++i)
+        if (scene.output_fields.count(series_fields[i]))
+          list += " " + prefix + series_names[i] +
+                  (scene.xdmf_output && i < 2 ? ".xdmf" : ".pvd");
+      return list;
+    };
     const std::vector<double>        signature    = {
       double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
       double(fluid.n_dofs()),
@@ -468,10 +477,12 @@ namespace ifem
         // the solver went back to the state of the failed step's start
         record();
         write_output();
-        pcout << "  run stopped after t = " << solver.time();
-        if (scene.output_interval)
-          pcout << "; the last good state is the last record of " << dir << "/"
-                << scene.output_name << ".pvd, solid.pvd and particles.pvd";
+        pcout << "  run stopped after t = " << std::setprecision(6) << solver.time();
+        if (scene.output_interval && !fields.empty())
+          {
+            pcout << "; the last good state is the last record of"
+                  << written_series(dir + "/");
+          }
         pcout << std::endl;
         throw;
       }
@@ -479,13 +490,9 @@ namespace ifem
     print_state(time_label(solver.time()));
     if (scene.output_interval)
       {
-        pcout << "  output in " << dir << ":";
-        for (unsigned int i = 0; i < 3; ++i)
-          if (fields.count(i == 0 ? "fluid" : i == 1 ? "solid" : "particles"))
-            pcout << " " << series_names[i]
-                  << (scene.xdmf_output && i < 2 ? ".xdmf" : ".pvd") << " ("
-                  << all_series[i]->size() << " records)";
-        pcout << ", solid_quantities.csv\n";
+        pcout << "  output in " << dir << ":" << written_series("") << " ("
+              << std::max({fluid_series.size(), solid_series.size(), particle_series.size()})
+              << " records each), solid_quantities.csv\n";
       }
     if (ifem_parameters.check_power_identity)
       pcout << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = "
