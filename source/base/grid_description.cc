@@ -37,6 +37,15 @@ namespace ifem
                       std::to_string(default_refinements),
                       Patterns::Integer(0, 12),
                       "Number of global refinements of the coarse mesh.");
+    prm.declare_entry("Local refinement",
+                      "",
+                      Patterns::Anything(),
+                      "After the global refinements, refine the cells where an expression of "
+                      "the cell centre (x, y, z) is positive, once per expression; several "
+                      "expressions separated by '|' are applied in turn (e.g. "
+                      "'(x > 0.9) * (x < 1.2) * (y < 0.5)' refines that box once; "
+                      "'0.5 - abs(y - 3) | 0.3 - abs(y - 3)' a band twice, its middle more). "
+                      "Coordinates before the vertex transformation. Empty: none.");
     prm.declare_entry("Vertex transformation",
                       "",
                       Patterns::Anything(),
@@ -56,6 +65,7 @@ namespace ifem
     mesh_file             = prm.get("Mesh file");
     initial_refinements   = prm.get_integer("Initial global refinements");
     vertex_transformation = prm.get("Vertex transformation");
+    local_refinement      = prm.get("Local refinement");
   }
 
 
@@ -101,6 +111,16 @@ namespace ifem
     IFEM_CHECK_INPUT(tria.n_active_cells() > 0,
                      section + ": the grid description produced no cells");
     tria.refine_global(initial_refinements);
+    if (!local_refinement.empty())
+      for (const auto &expression : Utilities::split_string_list(local_refinement, '|'))
+        {
+          const auto indicator =
+            make_parsed_function<dim>(expression, 1, {}, section + "/Local refinement");
+          for (const auto &cell : tria.active_cell_iterators())
+            if (cell->is_locally_owned() && indicator->value(cell->center()) > 0)
+              cell->set_refine_flag();
+          tria.execute_coarsening_and_refinement();
+        }
     if (!vertex_transformation.empty())
       {
         const auto map = make_parsed_function<dim>(vertex_transformation,

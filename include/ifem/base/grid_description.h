@@ -12,7 +12,8 @@ namespace ifem
   /**
    * How a mesh is made: either a deal.II GridGenerator function named with its arguments
    * (GridGenerator::generate_from_name_and_arguments) or a gmsh `.msh` file, then refined
-   * globally a number of times.
+   * globally a number of times, then locally where expressions of the cell centre are
+   * positive, and last its vertices moved by an optional transformation.
    *
    * The same description is used for the fluid box and (later) the solid's reference mesh; it
    * lives in its own subsection of the parameter file, e.g. "Fluid grid".
@@ -43,6 +44,7 @@ namespace ifem
     std::string  arguments;
     std::string  mesh_file;
     unsigned int initial_refinements = 0;
+    std::string  local_refinement;      ///< expressions of the cell centre, '|'-separated
     std::string  vertex_transformation; ///< dim expressions of x, y, z; empty: none
   };
 } // namespace ifem
