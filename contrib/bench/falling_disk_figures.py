@@ -146,23 +146,33 @@ def velocity(out, mu, runs):
 
 
 def study(out, files):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    styles = {"fe": ("s", "C1"), "peskin": ("^", "C2"), "rkpm": ("o", "C0"),
+              "richardson": ("*", "C3")}
     for path in files:
         for line in open(path).read().splitlines()[1:]:
-            m = re.match(r"(.*?)\s+(\d+)\s+(\d+)\s+(\S+)\s+([-+\d.]+)%\s+([\d.]+)s", line)
+            m = re.match(r"(.*?)\s+(\d+|-)\s+(\d+|-)\s+(\S+)\s+([-+\d.]+)%\s+([\d.]+)s", line)
             if not m:
                 continue
-            label, wall, err = m.group(1), float(m.group(6)), abs(float(m.group(5)))
-            kernel = "fe" if " fe" in label else "peskin" if "peskin" in label else "rkpm"
-            marker = {"fe": "s", "peskin": "^", "rkpm": "o"}[kernel]
-            ax.loglog(wall, err, marker, ms=7, label=label)
+            label, wall, err = m.group(1).strip(), float(m.group(6)), abs(float(m.group(5)))
+            kernel = ("richardson" if "Richardson" in label else "fe" if " fe" in label
+                      else "peskin" if "peskin" in label else "rkpm")
+            marker, colour = styles[kernel]
+            ax.loglog(wall, err, marker, color=colour, ms=11 if kernel == "richardson" else 7)
+            ax.annotate(label, (wall, err), textcoords="offset points", xytext=(5, 3),
+                        fontsize=6.5)
+    for kernel, (marker, colour) in styles.items():
+        ax.plot([], [], marker, color=colour, label=kernel if kernel != "richardson" else
+                "Richardson, two FE runs")
     ax.axhline(0.5, color="k", ls=":", label="goal: 0.5 %")
     ax.axvline(60, color="k", ls="--", lw=0.8, label="goal: 60 s")
-    ax.set_xlabel("wall time [s] (one core)")
+    ax.set_xlabel("wall time [s] (one core; Richardson: both runs side by side on 2 cores)")
     ax.set_ylabel("|terminal velocity error| vs Eq. 24 [%]")
     ax.set_title("falling_disk_stokes: error against run time")
+    ax.set_xlim(10, 1000)
+    ax.set_ylim(0.1, 40)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="lower left")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 
