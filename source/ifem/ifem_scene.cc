@@ -9,6 +9,7 @@
 #include <ifem/ifem/fluid_setup.h>
 #include <ifem/ifem/ifem_scene.h>
 #include <ifem/ifem/ifem_solver.h>
+#include <ifem/ifem/solid_quantities.h>
 #include <ifem/ifem/timed_run.h>
 #include <ifem/io/checkpoint.h>
 #include <ifem/io/csv_table.h>
@@ -84,6 +85,84 @@ namespace ifem
           }
       return {Utilities::MPI::min(lo, comm), Utilities::MPI::max(hi, comm)};
     }
+
+    /**
+     * The start-up lines of the coupling: the kernel and its support in fluid node
+     * spacings, the node spacings of fluid and solid and their ratio (Remark iv), and the
+     * estimated bound of the explicit coupling's time step (Remark v) against @p dt.
+     */
+    template <int dim>
+    void
+    report_coupling(ConditionalOStream                              &pcout,
+                    const parallel::distributed::Triangulation<dim> &triangulation,
+                    const unsigned int                               k_f,
+                    const solid::LagrangianSolid<dim>               &solid,
+                    const unsigned int                               k_s,
+                    const coupling::CouplingOperator<dim>           &coupling,
+                    const bool                                       fe_kernel,
+                    const typename IFEMSolver<dim>::Physics         &physics,
+                    const IFEMParameters                            &parameters,
+                    const double                                     dt)
+    {
+      const MPI_Comm comm = triangulation.get_communicator();
+      const auto     h_f  = node_spacing_range<dim>(triangulation, k_f, comm);
+      const auto     h_s  = node_spacing_range<dim>(solid.get_triangulation(), k_s, comm);
+
+      double support = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const auto reach = coupling.get_nodes().reach(cell->active_cell_index());
+            const auto box   = cell->bounding_box();
+            for (unsigned int d = 0; d < dim; ++d)
+              support = std::max(support, 2 * reach[d] / (box.side_length(d) / k_f));
+          }
+      support = Utilities::MPI::max(support, comm);
+      const std::size_t n_weights = coupling.n_nonzeros();
+
+      std::ostringstream out;
+      out << "Coupling: kernel " << coupling.get_kernel().name() << ", " << coupling.n_points()
+          << " solid points (the solid's nodes), " << n_weights << " weights; support ";
+      if (fe_kernel)
+        out << "the " << k_f + 1 << " nodes per direction of the cell holding the point\n";
+      else
+        out << std::setprecision(3) << support << " fluid node spacings per direction\n";
+      out << "  node spacing: fluid " << std::setprecision(4) << h_f.first << " ... "
+          << h_f.second << ", solid " << h_s.first << " ... " << h_s.second
+          << "; fluid/solid = " << std::setprecision(3) << h_f.first / h_s.first
+          << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
+
+      const double M        = solid.get_material().p_wave_modulus();
+      const double dt_solid = parameters.time_step_bound_constant * h_s.first *
+                              std::sqrt(solid.density() / M);
+      double       dt_bound = dt_solid;
+      out << "  explicit-coupling bound (Remark v): dt < " << std::setprecision(3)
+          << parameters.time_step_bound_constant << " h_s sqrt(rho_s/M) = " << dt_solid;
+      if (!physics.tethered_nodes.empty())
+        {
+          const double omega = parameters.tether_frequency;
+          const double zeta  = parameters.tether_damping_ratio;
+          const double dt_tether = 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
+          out << "; " << physics.tethered_nodes.size() << " tethered nodes, omega = " << omega
+              << ", zeta = " << zeta << ": dt < " << dt_tether;
+          dt_bound = std::min(dt_bound, dt_tether);
+        }
+      out << "; dt = " << dt << "\n";
+      if (dt > dt_bound)
+        out << "  WARNING: the time step is " << std::setprecision(3) << dt / dt_bound
+            << " times the estimated bound: the explicit coupling may be unstable\n";
+      if (!physics.gravity.empty())
+        {
+          out << "  gravity on the solid's excess mass (1 - rho/rho_s) m: (";
+          for (unsigned int d = 0; d < dim; ++d)
+            out << (d ? ", " : "") << physics.gravity[d];
+          out << ")\n";
+        }
+      out << "  artificial-fluid viscous stress: "
+          << (parameters.artificial_fluid_viscous_stress ? "subtracted" : "not subtracted")
+          << "\n";
+      pcout << out.str();
+    }
   } // namespace
 
 
@@ -113,11 +192,11 @@ namespace ifem
                                                                 mpi_communicator);
     }
     solid::LagrangianSolid<dim> &solid = *solid_ptr;
-    const auto                   M     = solid.get_material().p_wave_modulus();
     pcout << "Solid: " << solid.get_triangulation().n_active_cells() << " cells, "
           << solid.n_nodes() << " nodes, " << solid.n_dofs() << " DoFs, Q"
           << solid_parameters.degree << ", " << solid.get_material().name()
-          << ", rho_s = " << solid.density() << ", p-wave modulus M = " << M << "\n";
+          << ", rho_s = " << solid.density()
+          << ", p-wave modulus M = " << solid.get_material().p_wave_modulus() << "\n";
 
     typename IFEMSolver<dim>::Physics physics;
     physics.fluid_density   = fluid_parameters.density;
@@ -141,111 +220,30 @@ namespace ifem
     IFEMSolver<dim> solver(fluid, solid, coupling, ifem_parameters, physics, timer);
     solver.initialise();
 
-    // the start-up report: spacings (Remark iv), kernel support, time-step bound (Remark v)
+    report_coupling(pcout,
+                    triangulation,
+                    fluid_parameters.velocity_degree,
+                    solid,
+                    solid_parameters.degree,
+                    coupling,
+                    coupling_parameters.kernel == "fe",
+                    physics,
+                    ifem_parameters,
+                    scene.time_step);
     const unsigned int k_f = fluid_parameters.velocity_degree;
-    const auto         h_f = node_spacing_range<dim>(triangulation, k_f, mpi_communicator);
-    const auto         h_s = node_spacing_range<dim>(solid.get_triangulation(),
-                                             solid_parameters.degree,
-                                             mpi_communicator);
-    {
-      double support = 0;
-      for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const auto reach = coupling.get_nodes().reach(cell->active_cell_index());
-            const auto box   = cell->bounding_box();
-            for (unsigned int d = 0; d < dim; ++d)
-              support = std::max(support, 2 * reach[d] / (box.side_length(d) / k_f));
-          }
-      support = Utilities::MPI::max(support, mpi_communicator);
-      std::ostringstream line;
-      line << "Coupling: kernel " << coupling.get_kernel().name() << ", " << coupling.n_points()
-           << " solid points (the solid's nodes), " << coupling.n_nonzeros()
-           << " weights; support ";
-      if (coupling_parameters.kernel == "fe")
-        line << "the " << k_f + 1 << " nodes per direction of the cell holding the point";
-      else
-        line << std::setprecision(3) << support << " fluid node spacings per direction";
-      pcout << line.str() << "\n";
-    }
-    const double ratio = h_f.first / h_s.first;
-    pcout << "  node spacing: fluid " << std::setprecision(4) << h_f.first << " ... "
-          << h_f.second << ", solid " << h_s.first << " ... " << h_s.second
-          << "; fluid/solid = " << std::setprecision(3) << ratio
-          << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
+    const double       dt  = scene.time_step;
 
-    const double dt        = scene.time_step;
-    const double dt_solid  = ifem_parameters.time_step_bound_constant * h_s.first *
-                            std::sqrt(solid.density() / M);
-    double       dt_bound  = dt_solid;
-    const double omega     = ifem_parameters.tether_frequency;
-    const double zeta      = ifem_parameters.tether_damping_ratio;
-    const bool   tethered  = !physics.tethered_nodes.empty();
-    const double dt_tether = tethered ? 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta) : 0;
-    pcout << "  explicit-coupling bound (Remark v): dt < " << std::setprecision(3)
-          << ifem_parameters.time_step_bound_constant << " h_s sqrt(rho_s/M) = " << dt_solid;
-    if (tethered)
-      {
-        pcout << "; " << physics.tethered_nodes.size()
-              << " tethered nodes, omega = " << omega << ", zeta = " << zeta
-              << ": dt < " << dt_tether;
-        dt_bound = std::min(dt_bound, dt_tether);
-      }
-    pcout << "; dt = " << dt << "\n";
-    if (dt > dt_bound)
-      pcout << "  WARNING: the time step is " << std::setprecision(3) << dt / dt_bound
-            << " times the estimated bound: the explicit coupling may be unstable\n";
-    if (!physics.gravity.empty())
-      pcout << "  gravity on the solid's excess mass (1 - rho/rho_s) m: (" << [&]() {
-        std::ostringstream g;
-        for (unsigned int d = 0; d < dim; ++d)
-          g << (d ? ", " : "") << physics.gravity[d];
-        return g.str();
-      }() << ")\n";
-    pcout << "  artificial-fluid viscous stress: "
-          << (ifem_parameters.artificial_fluid_viscous_stress ? "subtracted" : "not subtracted")
-          << "\n";
-
-    // quantities of interest
-    std::vector<unsigned int> tracked;
-    for (const auto &p : solid_parameters.tracked_points)
-      {
-        Point<dim> X;
-        for (unsigned int d = 0; d < dim; ++d)
-          X[d] = p[d];
-        tracked.push_back(solid.node_at(X, "Solid/Tracked points"));
-      }
-    const Vector<double> &mass = solver.lumped_mass();
-    double                total_mass_per_component = 0;
-    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
-      total_mass_per_component += mass[solid.node_dofs(n)[0]];
-    const double initial_volume = solid.current_volume();
-
-    std::vector<std::string> columns = {"time"};
-    for (unsigned int d = 0; d < dim; ++d)
-      columns.push_back(std::string("centroid_") + "xyz"[d]);
-    for (unsigned int d = 0; d < dim; ++d)
-      columns.push_back(std::string("centroid_v") + "xyz"[d]);
-    columns.push_back(dim == 2 ? "area" : "volume");
-    for (unsigned int i = 0; i < tracked.size(); ++i)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          columns.push_back(std::string("xyz"[d], 1) + "(" + std::to_string(i) + ")");
-        for (unsigned int d = 0; d < dim; ++d)
-          columns.push_back(std::string("v") + "xyz"[d] + "(" + std::to_string(i) + ")");
-      }
-    if (ifem_parameters.check_power_identity)
-      {
-        columns.push_back("power_solid");
-        columns.push_back("power_fluid");
-      }
+    const SolidQuantities<dim> quantities(solid,
+                                          solver.lumped_mass(),
+                                          solid_parameters.tracked_points,
+                                          ifem_parameters.check_power_identity);
 
     const std::string  &dir     = scene.output_directory;
     const bool          is_root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
     // a restart continues from the checkpoint: the solver's state and the output series
     const std::string checkpoint_file = dir + "/checkpoint.bin";
-    const std::array<std::string, 3> series_names = {scene.output_name, "solid", "particles"};
-    const std::array<std::string, 3> series_fields = {"fluid", "solid", "particles"};
+    const std::array<std::string, 3> series_names = {{scene.output_name, "solid", "particles"}};
+    const std::array<std::string, 3> series_fields = {{"fluid", "solid", "particles"}};
     auto                             written_series = [&](const std::string &prefix) {
       std::string list;
       for (unsigned int i = 0; i < 3; ++i)
@@ -285,44 +283,13 @@ namespace ifem
       }
 
     io::CSVTable        csv(dir + "/solid_quantities.csv",
-                     columns,
+                     quantities.columns(),
                      is_root,
                      scene.resume ? solver.time() : std::numeric_limits<double>::quiet_NaN());
     std::vector<double> qoi;
     auto                compute_qoi = [&]() {
       TimerOutput::Scope scope(timer, "ifem: quantities of interest");
-      Tensor<1, dim>     x_c, v_c;
-      for (unsigned int n = 0; n < solid.n_nodes(); ++n)
-        {
-          const auto  x = solid.current_node(n);
-          const auto &d = solid.node_dofs(n);
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              x_c[c] += mass[d[c]] * x[c];
-              v_c[c] += mass[d[c]] * solid.velocity[d[c]];
-            }
-        }
-      x_c /= total_mass_per_component;
-      v_c /= total_mass_per_component;
-      qoi = {solver.time()};
-      for (unsigned int c = 0; c < dim; ++c)
-        qoi.push_back(x_c[c]);
-      for (unsigned int c = 0; c < dim; ++c)
-        qoi.push_back(v_c[c]);
-      qoi.push_back(solid.current_volume());
-      for (const auto n : tracked)
-        {
-          const auto x = solid.current_node(n);
-          for (unsigned int c = 0; c < dim; ++c)
-            qoi.push_back(x[c]);
-          for (unsigned int c = 0; c < dim; ++c)
-            qoi.push_back(solid.velocity[solid.node_dofs(n)[c]]);
-        }
-      if (ifem_parameters.check_power_identity)
-        {
-          qoi.push_back(solver.power().first);
-          qoi.push_back(solver.power().second);
-        }
+      qoi = quantities.evaluate(solver.time(), solver.power());
     };
     auto record = [&]() {
       compute_qoi();
@@ -336,9 +303,8 @@ namespace ifem
     io::OutputSeries fluid_series(dir, scene.output_name, mpi_communicator, format);
     io::OutputSeries solid_series(dir, "solid", mpi_communicator, format);
     io::OutputSeries particle_series(dir, "particles", mpi_communicator);
-    const std::array<io::OutputSeries *, 3> all_series = {&fluid_series,
-                                                          &solid_series,
-                                                          &particle_series};
+    const std::array<io::OutputSeries *, 3> all_series = {
+      {&fluid_series, &solid_series, &particle_series}};
     if (scene.resume)
       for (unsigned int i = 0; i < 3; ++i)
         {
@@ -392,37 +358,8 @@ namespace ifem
                                  solver.point_force());
     };
 
-    auto print_state = [&](const std::string &prefix) {
-      pcout << prefix << "centroid (";
-      for (unsigned int c = 0; c < dim; ++c)
-        pcout << (c ? ", " : "") << std::setprecision(6) << qoi[1 + c];
-      pcout << "), velocity (";
-      for (unsigned int c = 0; c < dim; ++c)
-        pcout << (c ? ", " : "") << std::setprecision(6) << qoi[1 + dim + c];
-      pcout << "), " << (dim == 2 ? "area" : "volume") << " change " << std::scientific
-            << std::setprecision(3) << qoi[1 + 2 * dim] / initial_volume - 1
-            << std::defaultfloat << "\n";
-      for (unsigned int i = 0; i < tracked.size(); ++i)
-        {
-          const unsigned int first = 2 + 2 * dim + 2 * dim * i;
-          pcout << prefix << "point " << i << " (" << solid.reference_node(tracked[i])
-                << "): x = (";
-          for (unsigned int c = 0; c < dim; ++c)
-            pcout << (c ? ", " : "") << std::setprecision(6) << qoi[first + c];
-          pcout << "), v = (";
-          for (unsigned int c = 0; c < dim; ++c)
-            pcout << (c ? ", " : "") << std::setprecision(6) << qoi[first + dim + c];
-          pcout << ")\n";
-        }
-    };
-
     const unsigned int n_steps = static_cast<unsigned int>(
       std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
-    auto time_label = [](const double t) {
-      std::ostringstream s;
-      s << "  t = " << std::setprecision(6) << t << ": ";
-      return s.str();
-    };
     if (scene.resume)
       compute_qoi();
     else
@@ -430,7 +367,7 @@ namespace ifem
         record();
         write_output();
       }
-    print_state(time_label(solver.time()));
+    quantities.print(pcout, qoi);
     double max_power_mismatch = 0;
     try
       {
@@ -458,8 +395,8 @@ namespace ifem
                 for (unsigned int c = 0; c < dim; ++c)
                   pcout << (c ? ", " : "") << std::setprecision(4) << qoi[1 + dim + c];
                 pcout << ")  " << (dim == 2 ? "area" : "volume")
-                      << " change = " << std::setprecision(2)
-                      << qoi[1 + 2 * dim] / initial_volume - 1 << std::defaultfloat;
+                      << " change = " << std::setprecision(2) << quantities.volume_change(qoi)
+                      << std::defaultfloat;
                 if (options.print_timing)
                   pcout << "  wall = " << std::fixed << std::setprecision(1)
                         << wall_clock.wall_time() << " s" << std::defaultfloat;
@@ -487,7 +424,7 @@ namespace ifem
         throw;
       }
 
-    print_state(time_label(solver.time()));
+    quantities.print(pcout, qoi);
     if (scene.output_interval)
       {
         pcout << "  output in " << dir << ":" << written_series("") << " ("

@@ -28,6 +28,14 @@ namespace ifem
 
 
   template <int dim>
+  IFEMSolver<dim>::~IFEMSolver()
+  {
+    fluid.set_nodal_force(nullptr);
+  }
+
+
+
+  template <int dim>
   std::vector<Point<dim>>
   IFEMSolver<dim>::current_points() const
   {

@@ -149,6 +149,9 @@ namespace ifem
     checkpoint_interval = prm.get_integer("Interval");
     resume              = prm.get_bool("Resume");
     prm.leave_subsection();
+    IFEM_CHECK_INPUT(kind == "ifem" || (checkpoint_interval == 0 && !resume),
+                     "Checkpoint: only IFEM scenes (Scene/Kind = ifem) write and resume "
+                     "checkpoints");
 
     prm.enter_subsection("Verification");
     exact_solution     = prm.get("Exact solution");

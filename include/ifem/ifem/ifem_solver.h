@@ -57,6 +57,9 @@ namespace ifem
                const Physics                   &physics,
                TimerOutput                     &timer);
 
+    /** Detaches the spread force from the fluid (which may outlive the solver). */
+    ~IFEMSolver();
+
     /**
      * Step (1): puts the solid's nodes as particles on the fluid mesh, takes the solid's
      * velocity from the fluid (Eq. 23e) and computes the first interaction force.
