@@ -44,7 +44,7 @@ namespace ifem
     std::string  arguments;
     std::string  mesh_file;
     unsigned int initial_refinements = 0;
-    std::string  local_refinement;      ///< expressions of the cell centre, '|'-separated
     std::string  vertex_transformation; ///< dim expressions of x, y, z; empty: none
+    std::string  local_refinement;      ///< expressions of the cell centre, '|'-separated
   };
 } // namespace ifem
