@@ -282,6 +282,12 @@ namespace ifem
               << ", t = " << std::setprecision(6) << solver.time() << "\n";
       }
 
+    {
+      std::string names;
+      for (const auto &c : quantities.columns())
+        names += (names.empty() ? "" : ", ") + c;
+      pcout << "  quantities of interest (solid_quantities.csv): " << names << "\n";
+    }
     io::CSVTable        csv(dir + "/solid_quantities.csv",
                      quantities.columns(),
                      is_root,

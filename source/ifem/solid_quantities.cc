@@ -41,7 +41,7 @@ namespace ifem
     for (unsigned int i = 0; i < tracked.size(); ++i)
       {
         for (unsigned int d = 0; d < dim; ++d)
-          columns.push_back(std::string("xyz"[d], 1) + "(" + std::to_string(i) + ")");
+          columns.push_back(std::string(1, "xyz"[d]) + "(" + std::to_string(i) + ")");
         for (unsigned int d = 0; d < dim; ++d)
           columns.push_back(std::string("v") + "xyz"[d] + "(" + std::to_string(i) + ")");
       }
