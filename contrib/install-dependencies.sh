@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ifem needs, and only those that are missing.
 # Idempotent: a second run does nothing but check. Run as root (or with sudo).
+# With --plots also what the figure scripts of contrib/bench need (matplotlib, VTK's
+# Python module; run those scripts with /usr/bin/python3).
 set -euo pipefail
 
 packages=(
@@ -13,6 +15,9 @@ packages=(
   openmpi-bin      # mpirun for the MPI tests
   python3          # benchmark scripts under contrib/bench
 )
+if [ "${1:-}" = "--plots" ]; then
+  packages+=(python3-matplotlib python3-vtk9)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,7 +2,7 @@
 """Pictures of falling-disk runs: the paper's Figs. 8, 9 and 10, and the error-against-run-
 time plot of falling_disk_study.sh.
 
-Needs matplotlib and VTK's Python module (Debian: python3-matplotlib python3-vtk9; run with
+Needs matplotlib and VTK's Python module (`bash contrib/install-dependencies.sh --plots`; run with
 /usr/bin/python3).
 
   falling_disk_figures.py fields RUN_DIR OUT.png [RECORDS]   # Fig. 8: |v| and the disk
