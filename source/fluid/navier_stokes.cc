@@ -216,7 +216,6 @@ namespace ifem
         }
 
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);
-      ghosted_force.reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
       for (auto &w : work)
         w.reinit(locally_owned_dofs, mpi_communicator);
       for (auto *v : {&present_solution,
@@ -584,15 +583,40 @@ namespace ifem
         preconditioner_matrix.compress(VectorOperation::add);
       if (assemble_pressure_laplace)
         pressure_laplace_matrix.compress(VectorOperation::add);
-      system_rhs.compress(VectorOperation::add);
-
       if (nodal_force)
+        add_nodal_force();
+      system_rhs.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::add_nodal_force()
+    {
+      // condensed like the cell terms: a hanging node's share goes to its masters (which
+      // another rank may own: the additions are sent by compress()), a Dirichlet DoF's is
+      // dropped
+      std::vector<types::global_dof_index> rows;
+      std::vector<double>                  values;
+      for (const auto i : locally_owned_dofs)
         {
-          // condense: the hanging nodes' share goes to their masters, Dirichlet rows get 0
-          ghosted_force = *nodal_force;
-          zero_constraints.condense(ghosted_force, work[2]);
-          system_rhs += work[2];
+          const double b = (*nodal_force)[i];
+          if (b == 0)
+            continue;
+          if (!zero_constraints.is_constrained(i))
+            {
+              rows.push_back(i);
+              values.push_back(b);
+            }
+          else if (const auto *entries = zero_constraints.get_constraint_entries(i))
+            for (const auto &[j, weight] : *entries)
+              {
+                rows.push_back(j);
+                values.push_back(weight * b);
+              }
         }
+      system_rhs.add(rows, values);
     }
 
 

@@ -154,9 +154,6 @@ namespace ifem
         message << "the solid's velocity is not finite at t = " << fluid.time();
         throw RunAborted(message.str());
       }
-    if (parameters.check_power_identity)
-      // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
-      last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)
       for (unsigned int c = 0; c < dim; ++c)
         solid.velocity[solid.node_dofs(n)[c]] = velocity_at_points[dim * n + c];
@@ -196,6 +193,9 @@ namespace ifem
         spread_interaction_force();
         solve_fluid(dt);
         interpolate_velocity();
+        if (parameters.check_power_identity)
+          // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
+          last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
         update_positions(dt);
         // step (2) of the next step: it finds an inverted element now
         compute_interaction_force(dt);

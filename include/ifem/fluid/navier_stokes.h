@@ -253,6 +253,9 @@ namespace ifem
                 const bool        assemble_matrix,
                 const CellFilter &filter,
                 const CellAction &action) const;
+      /** Adds the condensed nodal force to system_rhs (before its compress()). */
+      void
+      add_nodal_force();
       /** The system matrix (if asked) and the right-hand side -R of Newton's method. */
       void
       assemble(const StepForm &form, const bool assemble_matrix);
@@ -323,7 +326,6 @@ namespace ifem
 
       TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
-      mutable TrilinosWrappers::MPI::Vector ghosted_force; ///< nodal_force with ghosts
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
 

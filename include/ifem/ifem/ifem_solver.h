@@ -139,7 +139,7 @@ namespace ifem
     /** Eq. 23c, 23d (step 4). */
     void
     solve_fluid(const double dt);
-    /** Eq. 23e (step 5); also the power of the step when asked for. */
+    /** Eq. 23e (step 5). */
     void
     interpolate_velocity();
     /** Eq. 23f (step 6): x^{n+1} = x^n + dt v^{n+1}, the particles moved. */
