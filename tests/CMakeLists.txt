@@ -208,3 +208,10 @@ ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_inverted_stops EXIT 2 ABS 1e-10 REL 1e-5)
 ifem_add_prm_test(NAME falling_disk_local_refinement ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_re1_st1_short ABS 1e-10 REL 1e-6)
+
+# The semi-implicit coupling (issue 6): rest with a singular C, the power identity, the
+# leaflet far above the explicit bound, the refusal on two ranks
+ifem_add_prm_test(NAME ifem_neutral_rest_semi_implicit ABS 1e-12 DEBUG)
+ifem_add_prm_test(NAME falling_disk_semi_implicit_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)

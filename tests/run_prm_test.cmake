@@ -49,6 +49,15 @@ file(READ ${WORKDIR}/output _output)
 if(NOT "${_status}" STREQUAL "${EXIT}")
   message(FATAL_ERROR "${IFEM} exited with status ${_status}, expected ${EXIT}. Output:\n${_output}")
 endif()
+# a run on several ranks that stops: mpirun's own notice (between lines of dashes, with
+# job ids that change from run to run) is not part of what is compared
+if(NOT NPROC EQUAL 0 AND NOT "${EXIT}" STREQUAL "0")
+  string(FIND "${_output}" "\n--------------------------------------------------" _notice)
+  if(_notice GREATER -1)
+    string(SUBSTRING "${_output}" 0 ${_notice} _output)
+    file(WRITE ${WORKDIR}/output "${_output}\n")
+  endif()
+endif()
 
 execute_process(COMMAND ${NUMDIFF} -a ${ABS} -r ${REL} -s " \t\n=,:;<>[](){}^"
     ${EXPECTED} ${WORKDIR}/output

@@ -103,6 +103,25 @@ namespace ifem
         const IndexSet                          &owned_pressure_dofs;
         mutable VectorType                       tmp, tmp2, tmp3;
       };
+
+      /** A matrix (or preconditioner) whose vmult is the function @p F (dst, src). */
+      template <typename F>
+      class FunctionOperator
+      {
+      public:
+        explicit FunctionOperator(const F &function)
+          : function(function)
+        {
+        }
+        void
+        vmult(VectorType &dst, const VectorType &src) const
+        {
+          function(dst, src);
+        }
+
+      private:
+        const F &function;
+      };
     } // namespace
 
 
@@ -177,26 +196,18 @@ namespace ifem
 
       make_constraints();
 
-      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
-      for (unsigned int c = 0; c < dim + 1; ++c)
-        for (unsigned int d = 0; d < dim + 1; ++d)
-          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
       {
         TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
                                                    locally_owned_dofs,
                                                    locally_relevant_dofs,
                                                    mpi_communicator);
-        DoFTools::make_sparsity_pattern(dof_handler,
-                                        coupling,
-                                        sparsity,
-                                        zero_constraints,
-                                        false,
-                                        Utilities::MPI::this_mpi_process(mpi_communicator));
+        make_system_sparsity(sparsity);
         sparsity.compress();
         system_matrix.reinit(sparsity);
       }
       if (parameters.linear_solver == LinearSolver::fgmres)
         {
+          Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
           for (unsigned int c = 0; c < dim + 1; ++c)
             for (unsigned int d = 0; d < dim + 1; ++d)
               coupling[c][d] = ((c < dim) == (d < dim)) ? DoFTools::always : DoFTools::none;
@@ -218,6 +229,9 @@ namespace ifem
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);
       for (auto &w : work)
         w.reinit(locally_owned_dofs, mpi_communicator);
+      for (auto &w : added_work)
+        w.reinit(locally_owned_dofs, mpi_communicator);
+      coupled_factorisation_stale = true;
       for (auto *v : {&present_solution,
                       &old_solution,
                       &history,
@@ -584,7 +598,17 @@ namespace ifem
       if (assemble_pressure_laplace)
         pressure_laplace_matrix.compress(VectorOperation::add);
       if (nodal_force)
-        add_nodal_force();
+        add_condensed(*nodal_force, 1, system_rhs);
+      if (added_operator)
+        {
+          // -R gains -L x at the iterate (which satisfies the step's constraints)
+          VectorType &x = added_work[0];
+          VectorType &y = added_work[1];
+          x             = evaluation_point;
+          y             = 0;
+          added_operator->vmult_add(y, x);
+          add_condensed(y, -1, system_rhs);
+        }
       system_rhs.compress(VectorOperation::add);
     }
 
@@ -592,31 +616,231 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::add_nodal_force()
+    NavierStokes<dim>::add_condensed(const VectorType &b,
+                                     const double      factor,
+                                     VectorType       &dst) const
     {
       // condensed like the cell terms: a hanging node's share goes to its masters (which
-      // another rank may own: the additions are sent by compress()), a Dirichlet DoF's is
-      // dropped
+      // another rank may own: the additions are sent by the caller's compress()), a
+      // Dirichlet DoF's is dropped
       std::vector<types::global_dof_index> rows;
       std::vector<double>                  values;
       for (const auto i : locally_owned_dofs)
         {
-          const double b = (*nodal_force)[i];
-          if (b == 0)
+          const double value = factor * b[i];
+          if (value == 0)
             continue;
           if (!zero_constraints.is_constrained(i))
             {
               rows.push_back(i);
-              values.push_back(b);
+              values.push_back(value);
             }
           else if (const auto *entries = zero_constraints.get_constraint_entries(i))
             for (const auto &[j, weight] : *entries)
               {
                 rows.push_back(j);
-                values.push_back(weight * b);
+                values.push_back(weight * value);
               }
         }
-      system_rhs.add(rows, values);
+      dst.add(rows, values);
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_added_operator(const AddedOperator      *op,
+                                          const AddedOperatorSolve &settings)
+    {
+      IFEM_CHECK_INPUT(op == nullptr || parameters.linear_solver == LinearSolver::direct,
+                       "Fluid/Linear solver: an operator added to the fluid's equations "
+                       "(the semi-implicit IFEM coupling) needs the direct solver");
+      if ((op == nullptr) != (added_operator == nullptr))
+        {
+          matrix_is_factorised = false; // the next step factorises what it needs
+          added_statistics     = AddedOperatorStatistics();
+          if (op == nullptr)
+            {
+              coupled_solver.reset();
+              coupled_matrix.clear();
+            }
+        }
+      added_operator              = op;
+      added_solve                 = settings;
+      coupled_factorisation_stale = true;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::apply_added_operator(VectorType &dst, const VectorType &src) const
+    {
+      VectorType &x = added_work[0];
+      VectorType &y = added_work[1];
+      x             = src;
+      zero_constraints.distribute(x); // hanging nodes from their masters, Dirichlet 0
+      y = 0;
+      added_operator->vmult_add(y, x);
+      add_condensed(y, 1, dst);
+      dst.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::make_system_sparsity(TrilinosWrappers::SparsityPattern &sparsity) const
+    {
+      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+      for (unsigned int c = 0; c < dim + 1; ++c)
+        for (unsigned int d = 0; d < dim + 1; ++d)
+          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      coupling,
+                                      sparsity,
+                                      zero_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(mpi_communicator));
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::factorise_with_added_operator()
+    {
+      TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
+      Timer clock;
+      coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
+      // the blocks' rows may be owned by another rank: the pattern and the matrix take them
+      // on the rows this rank can see
+      TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
+                                                 locally_owned_dofs,
+                                                 locally_relevant_dofs,
+                                                 mpi_communicator);
+      make_system_sparsity(sparsity);
+      added_operator->for_each_block([&](const std::vector<types::global_dof_index> &rows,
+                                         const std::vector<types::global_dof_index> &columns,
+                                         const FullMatrix<double> &) {
+        zero_constraints.add_entries_local_to_global(rows, columns, sparsity, false);
+      });
+      sparsity.compress();
+      coupled_matrix.reinit(sparsity);
+      coupled_matrix.add(1.0, system_matrix);
+      added_operator->for_each_block([&](const std::vector<types::global_dof_index> &rows,
+                                         const std::vector<types::global_dof_index> &columns,
+                                         const FullMatrix<double>                   &block) {
+        zero_constraints.distribute_local_to_global(block, rows, columns, coupled_matrix);
+      });
+      coupled_matrix.compress(VectorOperation::add);
+
+      coupled_control = std::make_unique<SolverControl>(1, 0);
+      coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+        *coupled_control,
+        TrilinosWrappers::SolverDirect::AdditionalData(false, parameters.direct_solver_package));
+      coupled_solver->initialize(coupled_matrix);
+      coupled_factorisation_stale = false;
+      factorisation_time          = clock.wall_time();
+      extra_iteration_time        = 0;
+      ++added_statistics.factorisations;
+      added_statistics.nonzeros = coupled_matrix.n_nonzero_elements();
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::solve_with_added_operator(VectorType &update, const VectorType &rhs)
+    {
+      bool fresh = false; // the factorisation is of this very system
+      // after a solve whose old factorisation failed, this one does not try it either
+      const bool after_failure = last_stale_solve_failed;
+      last_stale_solve_failed  = false;
+      if (coupled_factorisation_stale || !coupled_solver || after_failure)
+        {
+          factorise_with_added_operator();
+          fresh = true;
+        }
+
+      const auto op = [&](VectorType &dst, const VectorType &src) {
+        system_matrix.vmult(dst, src);
+        apply_added_operator(dst, src);
+      };
+      const auto preconditioner = [&](VectorType &dst, const VectorType &src) {
+        coupled_solver->solve(dst, src);
+      };
+      // The tolerance is relative to the size of the equations, ||(J + L) x|| at the step's
+      // start iterate, not to the right-hand side, which tends to zero as the flow settles
+      // (the extrapolated start is then almost the solution)
+      VectorType &x     = added_work[2];
+      VectorType &lhs   = added_work[3];
+      x                 = evaluation_point;
+      op(lhs, x);
+      const double tolerance =
+        added_solve.relative_tolerance * std::max(lhs.l2_norm(), rhs.l2_norm());
+
+      const bool automatic = added_solve.refactorisation_iterations == 0;
+      Timer      solve_clock;
+      while (true)
+        {
+          // With the automatic rule, a solve with an old factorisation stops when its
+          // iterations would cost more than three new factorisations (and is then
+          // repeated with a new one)
+          unsigned int limit = added_solve.max_iterations;
+          if (automatic && !fresh && iteration_time_estimate > 0)
+            limit = std::min<unsigned int>(limit,
+                                           iterations_after_factorisation + 1 +
+                                             3 * factorisation_time / iteration_time_estimate);
+          SolverControl           control(limit, tolerance);
+          SolverGMRES<VectorType> gmres(
+            control, SolverGMRES<VectorType>::AdditionalData(limit + 2, true));
+          update = 0;
+          try
+            {
+              solve_clock.restart();
+              TimerOutput::Scope scope(timer, "fluid: GMRES on J + L");
+              gmres.solve(FunctionOperator<decltype(op)>(op),
+                          update,
+                          rhs,
+                          FunctionOperator<decltype(preconditioner)>(preconditioner));
+              last_linear_iterations = control.last_step();
+              break;
+            }
+          catch (const SolverControl::NoConvergence &e)
+            {
+              if (fresh)
+                throw RunAborted(
+                  "fluid: GMRES on the system with the added operator (the semi-implicit "
+                  "coupling) did not converge in " +
+                  std::to_string(e.last_step) + " iterations with a fresh factorisation "
+                  "(residual " + std::to_string(e.last_residual) + ") at t = " +
+                  std::to_string(current_time));
+              // the factorisation is too old: renew it and try once more
+              factorise_with_added_operator();
+              fresh                   = true;
+              last_stale_solve_failed = true;
+              continue;
+            }
+        }
+      ++added_statistics.solves;
+      added_statistics.iterations += last_linear_iterations;
+      added_statistics.max_iterations =
+        std::max(added_statistics.max_iterations, last_linear_iterations);
+      // When to factorise again: after a fixed number of iterations, or (automatic) when
+      // the iterations the solves took beyond those of the first solve after the
+      // factorisation have cost as much as the factorisation did
+      if (last_linear_iterations > 0)
+        iteration_time_estimate = solve_clock.wall_time() / last_linear_iterations;
+      if (fresh)
+        iterations_after_factorisation = last_linear_iterations;
+      else
+        extra_iteration_time +=
+          iteration_time_estimate *
+          (double(last_linear_iterations) - double(iterations_after_factorisation));
+      if (automatic ? extra_iteration_time > factorisation_time :
+                      last_linear_iterations > added_solve.refactorisation_iterations)
+        coupled_factorisation_stale = true;
     }
 
 
@@ -872,12 +1096,18 @@ namespace ifem
           if (matrix_changes)
             {
               factorised_coefficient_for_laplace = this_form.mass_coefficient;
-              factorise_or_prepare();
+              if (added_operator)
+                coupled_factorisation_stale = true; // J + L is factorised instead of J
+              else
+                factorise_or_prepare();
               matrix_is_factorised   = true;
               factorised_coefficient = this_form.mass_coefficient;
               factorised_convection  = this_form.convection;
             }
-          solve_linear(update, system_rhs);
+          if (added_operator)
+            solve_with_added_operator(update, system_rhs);
+          else
+            solve_linear(update, system_rhs);
           zero_constraints.distribute(update);
 
           iterate = evaluation_point;

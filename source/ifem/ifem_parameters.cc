@@ -8,6 +8,41 @@ namespace ifem
     prm.enter_subsection("IFEM");
     {
       prm.declare_entry(
+        "Coupling scheme",
+        "explicit",
+        Patterns::Selection("explicit|semi-implicit"),
+        "explicit: the paper's Section 2.6, the interaction force of a step computed from the "
+        "state at its start; stable only below the bound the start-up report prints (Remark "
+        "v). semi-implicit: the solid moves with the step's new fluid velocity, x^{n+1} = x^n "
+        "+ dt Phi v^{n+1}, and its force is linearised about x^n, so the fluid's matrix gains "
+        "Phi^T ((1 - rho/rho_s) M / dt + dt K) Phi (M the lumped mass, K the tangent "
+        "stiffness, and the tethers' springs and dampers): stable at the fluid's own time "
+        "step for stiff solids (doc/ifem.md). Needs Fluid/Linear solver = direct and one "
+        "MPI rank.");
+      prm.declare_entry("Semi-implicit tolerance",
+                        "1e-10",
+                        Patterns::Double(0),
+                        "Relative tolerance of the GMRES solve of the fluid's system with the "
+                        "semi-implicit coupling (preconditioned by a factorisation of the same "
+                        "system at an earlier step): the residual must fall below it times "
+                        "the norm of the system's left-hand side at the step's start, "
+                        "||(J + L) x||, a scale that does not vanish as the flow settles.");
+      prm.declare_entry("Refactorisation iterations",
+                        "0",
+                        Patterns::Integer(0),
+                        "The semi-implicit coupling factorises the fluid's matrix with the "
+                        "solid's term again when a GMRES solve needed more than this many "
+                        "iterations (the solid has moved or stiffened since the last "
+                        "factorisation). 0: automatic, when the iterations beyond those of "
+                        "the first solve after the last factorisation have cost as much "
+                        "wall time as that factorisation (the iteration counts then depend "
+                        "on the machine's timing; set a number for reproducible counts).");
+      prm.declare_entry("Max semi-implicit iterations",
+                        "100",
+                        Patterns::Integer(1),
+                        "GMRES iterations of one solve before the factorisation is renewed "
+                        "(and, right after a renewal, before the run stops).");
+      prm.declare_entry(
         "Artificial fluid viscous stress",
         "false",
         Patterns::Bool(),
@@ -24,8 +59,9 @@ namespace ifem
         "The nodes on 'Solid/Fixed boundary ids' are held at their reference positions by "
         "tether springs (as the paper's leaflet is): F_I += -k_I (x_I - X_I) - c_I v_I with "
         "k_I = m_I omega^2 and c_I = 2 zeta omega m_I (m_I the node's lumped mass), so that "
-        "omega [rad/s] and zeta below do not depend on the mesh. The tethers are explicit: "
-        "omega dt must stay below the bound the start-up report prints. Required (> 0) when "
+        "omega [rad/s] and zeta below do not depend on the mesh. With the explicit coupling "
+        "the tethers are explicit: omega dt must stay below the bound the start-up report "
+        "prints (the semi-implicit coupling takes them implicitly). Required (> 0) when "
         "fixed boundary ids are given.");
       prm.declare_entry("Tether damping ratio",
                         "1",
@@ -57,6 +93,12 @@ namespace ifem
   {
     prm.enter_subsection("IFEM");
     {
+      scheme = prm.get("Coupling scheme") == "semi-implicit" ? Scheme::semi_implicit :
+                                                               Scheme::explicit_force;
+      semi_implicit_solve.relative_tolerance = prm.get_double("Semi-implicit tolerance");
+      semi_implicit_solve.refactorisation_iterations =
+        prm.get_integer("Refactorisation iterations");
+      semi_implicit_solve.max_iterations = prm.get_integer("Max semi-implicit iterations");
       artificial_fluid_viscous_stress = prm.get_bool("Artificial fluid viscous stress");
       tether_frequency                = prm.get_double("Tether frequency");
       tether_damping_ratio            = prm.get_double("Tether damping ratio");

@@ -148,7 +148,23 @@ namespace ifem
           dt_bound = std::min(dt_bound, dt_tether);
         }
       out << "; dt = " << dt << "\n";
-      if (dt > dt_bound)
+      const bool semi_implicit = parameters.scheme == IFEMParameters::Scheme::semi_implicit;
+      if (semi_implicit)
+        {
+          out << "  coupling scheme: semi-implicit (Phi^T ((1 - rho/rho_s) M/dt + dt K) Phi "
+                 "in the fluid's matrix; GMRES to "
+              << parameters.semi_implicit_solve.relative_tolerance
+              << " preconditioned by its factorisation, renewed ";
+          if (parameters.semi_implicit_solve.refactorisation_iterations > 0)
+            out << "after more than "
+                << parameters.semi_implicit_solve.refactorisation_iterations << " iterations";
+          else
+            out << "when the extra iterations cost as much as a factorisation";
+          out << "): the bounds above are the explicit coupling's\n";
+        }
+      else
+        out << "  coupling scheme: explicit\n";
+      if (dt > dt_bound && !semi_implicit)
         out << "  WARNING: the time step is " << std::setprecision(3) << dt / dt_bound
             << " times the estimated bound: the explicit coupling may be unstable\n";
       if (!physics.gravity.empty())
@@ -441,6 +457,17 @@ namespace ifem
       pcout << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = "
             << std::scientific << std::setprecision(1) << max_power_mismatch
             << std::defaultfloat << "\n";
+    if (ifem_parameters.scheme == IFEMParameters::Scheme::semi_implicit &&
+        options.print_timing) // the counts depend on the machine's timing
+      {
+        const auto &stats = fluid.added_operator_statistics();
+        pcout << "  semi-implicit solves: " << stats.solves << ", GMRES iterations "
+              << std::fixed << std::setprecision(2)
+              << double(stats.iterations) / std::max(stats.solves, 1u) << " per solve (max "
+              << stats.max_iterations << "), " << stats.factorisations
+              << " factorisations of J + L (" << stats.nonzeros << " non-zeros)"
+              << std::defaultfloat << "\n";
+      }
     if (options.print_timing)
       pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
             << " s, " << std::setprecision(2) << 1e3 * wall_clock.wall_time() / n_steps

@@ -23,6 +23,14 @@ namespace ifem
     const MPI_Comm comm = fluid.get_dof_handler().get_communicator();
     spread_force.reinit(fluid.locally_owned_dofs_set(), comm);
     owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
+    if (parameters.scheme == IFEMParameters::Scheme::semi_implicit)
+      {
+        IFEM_CHECK_INPUT(Utilities::MPI::n_mpi_processes(comm) == 1,
+                         "IFEM/Coupling scheme: the semi-implicit coupling runs on one MPI "
+                         "rank in this version (its matrix needs every row of Phi on the "
+                         "rank); run with one rank or use the explicit coupling");
+        immersed_operator = std::make_unique<ImmersedSolidOperator<dim>>(coupling, solid);
+      }
   }
 
 
@@ -31,6 +39,8 @@ namespace ifem
   IFEMSolver<dim>::~IFEMSolver()
   {
     fluid.set_nodal_force(nullptr);
+    if (immersed_operator)
+      fluid.set_added_operator(nullptr);
   }
 
 
@@ -69,6 +79,68 @@ namespace ifem
     old_velocity = solid.velocity;
     compute_interaction_force(0);
     last_power = {0, 0};
+    if (immersed_operator)
+      {
+        linearise_solid();
+        fluid.set_added_operator(immersed_operator.get(), parameters.semi_implicit_solve);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::linearise_solid()
+  {
+    TimerOutput::Scope scope(timer, "ifem: tangent stiffness");
+    solid.tangent_stiffness(solid.displacement, stiffness, internal_force);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::linearise_interaction_force(const double dt)
+  {
+    TimerOutput::Scope scope(timer, "ifem: force (23a)");
+    const double       excess = 1. - physics.fluid_density / solid.density();
+    Vector<double>     diagonal(solid.n_dofs());
+    remainder.reinit(solid.n_dofs());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          const auto   d = solid.node_dofs(n)[c];
+          const double g = physics.gravity.empty() ? 0. : physics.gravity[c];
+          // -(1 - rho/rho_s) m ((v^{n+1} - v^n) / dt - g) - f_int(u^n) - dt K v^{n+1}
+          diagonal[d]  = excess * mass[d] / dt;
+          remainder[d] = excess * mass[d] * (solid.velocity[d] / dt + g) - internal_force[d];
+        }
+    // tethers: -k (u^n + dt v^{n+1}) - c v^{n+1}
+    const double omega = parameters.tether_frequency;
+    for (const auto n : physics.tethered_nodes)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          const auto d = solid.node_dofs(n)[c];
+          diagonal[d] += mass[d] * omega * (omega * dt + 2 * parameters.tether_damping_ratio);
+          remainder[d] -= mass[d] * omega * omega * solid.displacement[d];
+        }
+    if (parameters.artificial_fluid_viscous_stress)
+      {
+        Vector<double> viscous;
+        solid.artificial_fluid_viscous_force(solid.displacement,
+                                             solid.velocity,
+                                             physics.fluid_viscosity,
+                                             viscous);
+        remainder += viscous;
+      }
+    immersed_operator->set(stiffness, dt, diagonal);
+    immersed_operator->dofs_to_points(remainder, force_at_points);
+    if (!std::isfinite(force_at_points.l2_norm()))
+      {
+        std::ostringstream message;
+        message << "the interaction force is not finite at t = " << fluid.time();
+        throw RunAborted(message.str());
+      }
   }
 
 
@@ -187,6 +259,57 @@ namespace ifem
   void
   IFEMSolver<dim>::advance(const double dt)
   {
+    if (immersed_operator)
+      advance_semi_implicit(dt);
+    else
+      advance_explicit(dt);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::advance_semi_implicit(const double dt)
+  {
+    const State start = get_state();
+    try
+      {
+        linearise_interaction_force(dt);
+        spread_interaction_force();
+        solve_fluid(dt);
+        interpolate_velocity();
+        {
+          TimerOutput::Scope scope(timer, "ifem: force (23a)");
+          // the step's force at the new velocity: F = F_rem - C v_s^{n+1}
+          immersed_operator->vmult_solid(force, solid.velocity);
+          force.sadd(-1., 1., remainder);
+          immersed_operator->dofs_to_points(force, force_at_points);
+        }
+        if (parameters.check_power_identity)
+          {
+            // F . (Phi v^{n+1}) and (Phi^T F) . v^{n+1}, before the particles move
+            spread_force = 0;
+            coupling.spread(force_at_points, spread_force);
+            last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
+          }
+        update_positions(dt);
+        // the next step's tangent: it finds an inverted element now
+        linearise_solid();
+        old_velocity = solid.velocity;
+      }
+    catch (const RunAborted &)
+      {
+        set_state(start);
+        throw;
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::advance_explicit(const double dt)
+  {
     const State start = get_state();
     try
       {
@@ -236,6 +359,8 @@ namespace ifem
     force              = state.force;
     solid.time         = fluid.time();
     coupling.move(current_points());
+    if (immersed_operator)
+      linearise_solid();
     velocity_at_points.reinit(dim * solid.n_nodes());
     force_at_points.reinit(dim * solid.n_nodes());
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)

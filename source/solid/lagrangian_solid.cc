@@ -7,6 +7,7 @@
 #include <deal.II/fe/mapping_q_eulerian.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparsity_tools.h>
 
 #include <deal.II/numerics/data_postprocessor.h>
@@ -427,15 +428,11 @@ namespace ifem
 
 
     template <int dim>
+    template <typename CellAction>
     void
-    LagrangianSolid<dim>::assemble_tangent(const Vector<double>            &u,
-                                           const double                     stiffness_factor,
-                                           const AffineConstraints<double> &constraints,
-                                           TrilinosWrappers::SparseMatrix  &matrix,
-                                           Vector<double>                  &f) const
+    LagrangianSolid<dim>::tangent_cell_loop(const Vector<double> &u,
+                                            const CellAction     &action) const
     {
-      matrix = 0;
-      f.reinit(dof_handler.n_dofs());
       const unsigned int               n = fe.n_dofs_per_cell();
       const FEValuesExtractors::Vector displacements(0);
       FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
@@ -443,6 +440,7 @@ namespace ifem
       std::vector<Tensor<2, dim>>          grad_N(n), A_grad_N(n);
       std::vector<types::global_dof_index> dofs(n);
       FullMatrix<double>                   cell_matrix(n, n);
+      Vector<double>                       cell_force(n);
       std::string                          error;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && error.empty())
@@ -451,6 +449,7 @@ namespace ifem
             cell->get_dof_indices(dofs);
             fe_values[displacements].get_function_gradients(u, grad_u);
             cell_matrix = 0;
+            cell_force  = 0;
             for (unsigned int q = 0; q < quadrature.size(); ++q)
               {
                 const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + grad_u[q];
@@ -471,17 +470,91 @@ namespace ifem
                   }
                 for (unsigned int i = 0; i < n; ++i)
                   {
-                    f[dofs[i]] += scalar_product(P, grad_N[i]) * JxW;
+                    cell_force[i] += scalar_product(P, grad_N[i]) * JxW;
                     for (unsigned int j = 0; j < n; ++j)
-                      cell_matrix(i, j) +=
-                        stiffness_factor * scalar_product(grad_N[i], A_grad_N[j]) * JxW;
+                      cell_matrix(i, j) += scalar_product(grad_N[i], A_grad_N[j]) * JxW;
                   }
               }
-            constraints.distribute_local_to_global(cell_matrix, dofs, matrix);
+            if (error.empty())
+              action(dofs, cell_matrix, cell_force);
           }
-      matrix.compress(VectorOperation::add);
       throw_on_all_ranks_if_any<RunAborted>(error, communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    LagrangianSolid<dim>::assemble_tangent(const Vector<double>            &u,
+                                           const double                     stiffness_factor,
+                                           const AffineConstraints<double> &constraints,
+                                           TrilinosWrappers::SparseMatrix  &matrix,
+                                           Vector<double>                  &f) const
+    {
+      matrix = 0;
+      f.reinit(dof_handler.n_dofs());
+      tangent_cell_loop(u,
+                        [&](const std::vector<types::global_dof_index> &dofs,
+                            FullMatrix<double>                         &cell_matrix,
+                            const Vector<double>                       &cell_force) {
+                          for (unsigned int i = 0; i < dofs.size(); ++i)
+                            f[dofs[i]] += cell_force[i];
+                          cell_matrix *= stiffness_factor;
+                          constraints.distribute_local_to_global(cell_matrix, dofs, matrix);
+                        });
+      matrix.compress(VectorOperation::add);
       sum_over_ranks(f, communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    LagrangianSolid<dim>::tangent_stiffness(const Vector<double> &u,
+                                            SparseMatrix<double> &K,
+                                            Vector<double>       &f) const
+    {
+      if (full_sparsity.n_rows() != dof_handler.n_dofs())
+        {
+          // every cell's couplings, not only the locally owned ones
+          DynamicSparsityPattern               dsp(dof_handler.n_dofs());
+          std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            {
+              cell->get_dof_indices(dofs);
+              for (const auto i : dofs)
+                dsp.add_entries(i, dofs.begin(), dofs.end());
+            }
+          full_sparsity.copy_from(dsp);
+        }
+      if (K.empty() || &K.get_sparsity_pattern() != &full_sparsity)
+        K.reinit(full_sparsity);
+      K = 0;
+      f.reinit(dof_handler.n_dofs());
+      tangent_cell_loop(u,
+                        [&](const std::vector<types::global_dof_index> &dofs,
+                            const FullMatrix<double>                   &cell_matrix,
+                            const Vector<double>                       &cell_force) {
+                          for (unsigned int i = 0; i < dofs.size(); ++i)
+                            {
+                              f[dofs[i]] += cell_force[i];
+                              for (unsigned int j = 0; j < dofs.size(); ++j)
+                                K.add(dofs[i], dofs[j], cell_matrix(i, j));
+                            }
+                        });
+      sum_over_ranks(f, communicator);
+      if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+        {
+          // the same full matrix on every rank: sum the entries (same pattern everywhere)
+          Vector<double> values(K.n_nonzero_elements());
+          unsigned int   k = 0;
+          for (auto it = K.begin(); it != K.end(); ++it)
+            values[k++] = it->value();
+          sum_over_ranks(values, communicator);
+          k = 0;
+          for (auto it = K.begin(); it != K.end(); ++it)
+            it->value() = values[k++];
+        }
     }
 
 

@@ -83,6 +83,25 @@ namespace ifem
         return n_solid_points;
       }
 
+      /** The number of rows of Phi this rank holds (its particles). */
+      unsigned int
+      n_local_rows() const
+      {
+        return row_ids.size();
+      }
+      /** The solid point of local row @p r. */
+      unsigned int
+      local_row_point(const unsigned int r) const
+      {
+        return row_ids[r];
+      }
+      /** Local row @p r of Phi: (node J of get_nodes(), phi_J(x_I)) pairs. */
+      ArrayView<const std::pair<unsigned int, double>>
+      local_row(const unsigned int r) const
+      {
+        return {entries.data() + row_offsets[r], row_offsets[r + 1] - row_offsets[r]};
+      }
+
       /** max over rows of |sum_J phi_J(x_I) - 1| (over all ranks). */
       double
       max_row_sum_error() const;

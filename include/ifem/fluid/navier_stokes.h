@@ -20,6 +20,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <ifem/fluid/added_operator.h>
 #include <ifem/fluid/boundary_conditions.h>
 #include <ifem/fluid/fluid_parameters.h>
 
@@ -105,6 +106,32 @@ namespace ifem
       set_nodal_force(const TrilinosWrappers::MPI::Vector *force)
       {
         nodal_force = force;
+      }
+
+      /**
+       * An operator L added to the momentum equation of every following step (L v in the
+       * residual, L in the Jacobian), until it is set to nullptr: the semi-implicit IFEM
+       * coupling's Phi^T C Phi. It may change from step to step; the systems are then solved
+       * by GMRES preconditioned with a factorisation of (J + L) that is renewed as
+       * @p settings say. Needs the direct linear solver (InputError otherwise). The operator
+       * must live as long as it is set.
+       */
+      void
+      set_added_operator(const AddedOperator *op, const AddedOperatorSolve &settings = {});
+
+      /** What the solves with an added operator cost since it was set. */
+      struct AddedOperatorStatistics
+      {
+        unsigned int solves         = 0;
+        unsigned int iterations     = 0; ///< GMRES iterations, all solves
+        unsigned int max_iterations = 0; ///< of one solve
+        unsigned int factorisations = 0;
+        std::size_t  nonzeros       = 0; ///< of the last factorised matrix J + L
+      };
+      const AddedOperatorStatistics &
+      added_operator_statistics() const
+      {
+        return added_statistics;
       }
 
       /**
@@ -253,9 +280,29 @@ namespace ifem
                 const bool        assemble_matrix,
                 const CellFilter &filter,
                 const CellAction &action) const;
-      /** Adds the condensed nodal force to system_rhs (before its compress()). */
+      /**
+       * Adds @p factor times @p b (owned entries) condensed like the cell terms to @p dst: a
+       * hanging node's share goes to its masters, a Dirichlet DoF's is dropped. @p dst needs
+       * a compress(add) afterwards (masters may be owned by another rank).
+       */
       void
-      add_nodal_force();
+      add_condensed(const TrilinosWrappers::MPI::Vector &b,
+                    const double                         factor,
+                    TrilinosWrappers::MPI::Vector       &dst) const;
+      /** dst += the condensed added operator applied to src (constraints applied first). */
+      void
+      apply_added_operator(TrilinosWrappers::MPI::Vector       &dst,
+                           const TrilinosWrappers::MPI::Vector &src) const;
+      /** The sparsity of the system matrix (its entries are added, not compressed). */
+      void
+      make_system_sparsity(TrilinosWrappers::SparsityPattern &sparsity) const;
+      /** Assembles J + L (the current system matrix and added operator) and factorises it. */
+      void
+      factorise_with_added_operator();
+      /** GMRES on (J + L) update = rhs, preconditioned by the last factorisation. */
+      void
+      solve_with_added_operator(TrilinosWrappers::MPI::Vector       &update,
+                                const TrilinosWrappers::MPI::Vector &rhs);
       /** The system matrix (if asked) and the right-hand side -R of Newton's method. */
       void
       assemble(const StepForm &form, const bool assemble_matrix);
@@ -326,6 +373,21 @@ namespace ifem
 
       TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
+
+      const AddedOperator                            *added_operator = nullptr;
+      AddedOperatorSolve                              added_solve;
+      AddedOperatorStatistics                         added_statistics;
+      TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
+      std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
+      std::unique_ptr<SolverControl>                  coupled_control;
+      bool coupled_factorisation_stale = true; ///< renew before the next solve
+      double       factorisation_time             = 0; ///< wall time of the last one
+      double       extra_iteration_time           = 0; ///< spent on iterations since
+      unsigned int iterations_after_factorisation = 0; ///< of the first solve after it
+      double       iteration_time_estimate        = 0; ///< of one GMRES iteration
+      bool         last_stale_solve_failed        = false; ///< the next one factorises first
+      /** Owned work vectors of the added operator. */
+      mutable std::array<TrilinosWrappers::MPI::Vector, 4> added_work;
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
 

@@ -2,6 +2,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <ifem/fluid/added_operator.h>
+
 namespace ifem
 {
   using namespace dealii;
@@ -13,11 +15,21 @@ namespace ifem
    */
   struct IFEMParameters
   {
+    /** How the interaction force of a step depends on the step's new velocity. */
+    enum class Scheme
+    {
+      explicit_force, ///< the paper's Section 2.6: F from the state at the step's start
+      semi_implicit   ///< F linearised about the start, taken at the new velocity
+    };
+
     static void
     declare_parameters(ParameterHandler &prm);
     void
     parse_parameters(ParameterHandler &prm);
 
+    Scheme scheme = Scheme::explicit_force;
+    /** How the fluid solves its system with the semi-implicit coupling's operator. */
+    fluid::AddedOperatorSolve semi_implicit_solve;
     /** Subtract the artificial fluid's viscous stress inside the solid (Eq. 23a). */
     bool artificial_fluid_viscous_stress = false;
     /** Tether springs on the nodes of Solid/Fixed boundary ids: k_I = m_I omega^2. */

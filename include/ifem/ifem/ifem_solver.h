@@ -8,9 +8,11 @@
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/ifem_parameters.h>
+#include <ifem/ifem/immersed_solid_operator.h>
 #include <ifem/io/checkpoint.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -32,6 +34,14 @@ namespace ifem
    * step that caused it; the step is then undone (fluid, solid and particles go back to
    * the state the step started from) and RunAborted is thrown, so that the caller can
    * write the last good state.
+   *
+   * With IFEM/Coupling scheme = semi-implicit the step is instead (doc/ifem.md)
+   *
+   *   (2') linearise the force about the step's start: F = F_rem - C Phi v^{n+1},
+   *        C = (1 - rho/rho_s) M / dt + dt K + tethers (ImmersedSolidOperator)
+   *   (3') spread F_rem, and hand L = Phi^T C Phi to the fluid as an added operator
+   *   (4)-(6) as above; F of the step is then F_rem - C v_s^{n+1}, and the tangent K of
+   *        the next step is assembled at x^{n+1} (which finds an inverted element).
    *
    * The solid points of the coupling are the solid's nodes, in node order; the solid's
    * nodal vectors are indexed by DoF, the coupling's by dim * node + component.
@@ -136,6 +146,22 @@ namespace ifem
     /** Eq. 23b (step 3): b = Phi^T F, handed to the fluid as its nodal force. */
     void
     spread_interaction_force();
+    /** The explicit step (the paper's Section 2.6). */
+    void
+    advance_explicit(const double dt);
+    /** The semi-implicit step. */
+    void
+    advance_semi_implicit(const double dt);
+    /** K and the internal force at the current displacement (semi-implicit coupling). */
+    void
+    linearise_solid();
+    /**
+     * Step (2') of the semi-implicit coupling: C in the added operator and
+     * F_rem = (1 - rho/rho_s) m (v^n / dt + g) - f_int(u^n) - k u^n on the tethered nodes
+     * (+ the artificial fluid's viscous force), into force_at_points.
+     */
+    void
+    linearise_interaction_force(const double dt);
     /** Eq. 23c, 23d (step 4). */
     void
     solve_fluid(const double dt);
@@ -164,5 +190,11 @@ namespace ifem
     TrilinosWrappers::MPI::Vector spread_force;   ///< b, owned fluid vector
     TrilinosWrappers::MPI::Vector owned_solution; ///< v^{n+1} without ghosts
     std::pair<double, double>     last_power = {0, 0};
+
+    // the semi-implicit coupling
+    std::unique_ptr<ImmersedSolidOperator<dim>> immersed_operator;
+    SparseMatrix<double>                        stiffness;      ///< K at u^n
+    Vector<double>                              internal_force; ///< f_int(u^n)
+    Vector<double>                              remainder;      ///< F_rem, per DoF
   };
 } // namespace ifem

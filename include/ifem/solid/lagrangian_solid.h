@@ -10,6 +10,8 @@
 #include <deal.II/fe/mapping_q.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
@@ -205,6 +207,14 @@ namespace ifem
                        TrilinosWrappers::SparseMatrix  &matrix,
                        Vector<double>                  &f) const;
 
+      /**
+       * K = d f_int / du at @p u (the tangent of the internal force: material and geometric
+       * parts) and @p f = internal_force(u), both in full on every rank (the ranks' cells
+       * summed), K with the pattern of all the solid's cells: for the semi-implicit IFEM
+       * coupling. RunAborted as internal_force() when an element inverts.
+       */
+      void
+      tangent_stiffness(const Vector<double> &u, SparseMatrix<double> &K, Vector<double> &f) const;
       /** The mass matrix integral of rho_s N_I N_J, consistent or lumped (diagonal). */
       void
       assemble_mass(const bool                       lumped,
@@ -225,6 +235,14 @@ namespace ifem
       deformed_mapping() const;
 
     private:
+      /**
+       * For each locally owned cell (until an element inverts; then RunAborted on every
+       * rank): action(dofs, cell tangent, cell internal force).
+       */
+      template <typename CellAction>
+      void
+      tangent_cell_loop(const Vector<double> &u, const CellAction &action) const;
+
       MPI_Comm                             communicator;
       parallel::shared::Triangulation<dim> triangulation;
       FESystem<dim>                        fe;
@@ -241,6 +259,7 @@ namespace ifem
       std::vector<unsigned int>                             dof_to_component;
 
       mutable std::unique_ptr<DataPostprocessor<dim>> stress_postprocessor;
+      mutable SparsityPattern                         full_sparsity; ///< tangent_stiffness()
     };
   } // namespace solid
 } // namespace ifem

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <ifem/coupling/coupling_operator.h>
+#include <ifem/fluid/added_operator.h>
+#include <ifem/solid/lagrangian_solid.h>
+
+#include <vector>
+
+namespace ifem
+{
+  /**
+   * The immersed solid's linearised response to the fluid's velocity, as the semi-implicit
+   * IFEM coupling adds it to the fluid's momentum equation (doc/ifem.md):
+   *
+   *   L = Phi^T C Phi,   C = dt K + diag(d),
+   *
+   * Phi the coupling's current interpolation map (solid points = the solid's nodes), K the
+   * solid's tangent stiffness at the step's start and d per solid DoF the excess inertia
+   * (1 - rho/rho_s) m / dt plus the tethers' k dt + c. The interaction force of the step is
+   * then F = F_rem - C Phi v^{n+1}, and L v^{n+1} is minus its spread part.
+   *
+   * C is held per solid DoF; the coupling's point vectors (dim * node + component) are
+   * mapped to it. for_each_block() needs every row of Phi on the rank (one MPI rank).
+   */
+  template <int dim>
+  class ImmersedSolidOperator : public fluid::AddedOperator
+  {
+  public:
+    /** Both objects must outlive this one. */
+    ImmersedSolidOperator(const coupling::CouplingOperator<dim> &coupling,
+                          const solid::LagrangianSolid<dim>     &solid);
+
+    /** C = dt K + diag(@p diagonal) (per solid DoF). */
+    void
+    set(const SparseMatrix<double> &K, const double dt, const Vector<double> &diagonal);
+
+    /** @p z = C @p y, per solid DoF. */
+    void
+    vmult_solid(Vector<double> &z, const Vector<double> &y) const;
+
+    /** dst += Phi^T C Phi src. */
+    void
+    vmult_add(VectorType &dst, const VectorType &src) const override;
+
+    /** For each solid point I: rows of its kernel support, columns of the supports of the
+     * points C couples it to, block Phi_I^T (C Phi)_I. */
+    void
+    for_each_block(const BlockFunction &block) const override;
+
+    /** Point vector (dim * node + component) to solid DoF vector, and back. */
+    void
+    points_to_dofs(const Vector<double> &points, Vector<double> &dofs) const;
+    void
+    dofs_to_points(const Vector<double> &dofs, Vector<double> &points) const;
+
+  private:
+    const coupling::CouplingOperator<dim> &coupling;
+    std::vector<types::global_dof_index>   point_to_dof;
+    std::vector<unsigned int>              dof_to_point;
+    SparseMatrix<double>                   C;
+    mutable Vector<double>                 y_points, z_points, y_dofs, z_dofs;
+  };
+} // namespace ifem
