@@ -14,6 +14,11 @@ packages=(
   ccache           # makes rebuilds fast; optional, used when present
   openmpi-bin      # mpirun for the MPI tests
   python3          # benchmark scripts under contrib/bench
+  # an optimised BLAS/LAPACK in place of the reference one that libdeal.ii-dev brings (it
+  # takes over libblas.so.3 and liblapack.so.3): MUMPS's factorisations and the dense LU
+  # of the semi-implicit coupling run several times faster; serial, so that it does not
+  # start threads under MPI
+  libopenblas0-serial
 )
 if [ "${1:-}" = "--plots" ]; then
   packages+=(python3-matplotlib python3-vtk9)

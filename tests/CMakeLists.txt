@@ -205,7 +205,9 @@ ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-
 ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
-ifem_add_prm_test(NAME leaflet_inverted_stops EXIT 2 ABS 1e-10 REL 1e-5)
+# (J of the inverted cell to 3 digits: it is the value of an exponentially growing
+# instability, whose 5th digit changes with the BLAS's round-off)
+ifem_add_prm_test(NAME leaflet_inverted_stops EXIT 2 ABS 1e-10 REL 1e-3)
 ifem_add_prm_test(NAME falling_disk_local_refinement ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_re1_st1_short ABS 1e-10 REL 1e-6)
 
@@ -214,4 +216,5 @@ ifem_add_prm_test(NAME leaflet_re1_st1_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME ifem_neutral_rest_semi_implicit ABS 1e-12 DEBUG)
 ifem_add_prm_test(NAME falling_disk_semi_implicit_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)

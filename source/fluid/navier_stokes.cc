@@ -245,8 +245,11 @@ namespace ifem
       present_solution = owned;
       old_solution     = owned;
       accept_solution();
-      matrix_is_factorised = false;
-      n_steps_taken        = 0;
+      matrix_is_factorised     = false;
+      direct_solver_is_current = false;
+      if (capacitance)
+        capacitance->clear();
+      n_steps_taken = 0;
     }
 
 
@@ -668,6 +671,13 @@ namespace ifem
       added_operator              = op;
       added_solve                 = settings;
       coupled_factorisation_stale = true;
+      if (op != nullptr && settings.capacitance && op->n_factor_rows() > 0)
+        {
+          if (!capacitance)
+            capacitance = std::make_unique<CapacitanceSolver>(zero_constraints, timer);
+        }
+      else
+        capacitance.reset();
     }
 
 
@@ -1097,14 +1107,39 @@ namespace ifem
             {
               factorised_coefficient_for_laplace = this_form.mass_coefficient;
               if (added_operator)
-                coupled_factorisation_stale = true; // J + L is factorised instead of J
+                {
+                  // J + L is factorised when needed, J only when it stays
+                  coupled_factorisation_stale = true;
+                  direct_solver_is_current    = false;
+                  if (capacitance)
+                    capacitance->clear();
+                }
               else
-                factorise_or_prepare();
+                {
+                  factorise_or_prepare();
+                  direct_solver_is_current = true;
+                }
               matrix_is_factorised   = true;
               factorised_coefficient = this_form.mass_coefficient;
               factorised_convection  = this_form.convection;
             }
-          if (added_operator)
+          // The exact capacitance solve pays off once J stays the same from step to step
+          // (the steps with a new J, e.g. the first two of BDF2, use GMRES on J + L)
+          if (added_operator && capacitance && !matrix_changes &&
+              added_operator->n_factor_rows() > 0)
+            {
+              if (!direct_solver_is_current)
+                {
+                  factorise_or_prepare();
+                  direct_solver_is_current = true;
+                }
+              const unsigned int n_columns = capacitance->n_columns();
+              capacitance->solve(*direct_solver, *added_operator, update, system_rhs);
+              ++added_statistics.capacitance_solves;
+              added_statistics.capacitance_columns += capacitance->n_columns() - n_columns;
+              last_linear_iterations = 0;
+            }
+          else if (added_operator)
             solve_with_added_operator(update, system_rhs);
           else
             solve_linear(update, system_rhs);

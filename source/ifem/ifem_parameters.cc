@@ -19,6 +19,18 @@ namespace ifem
         "stiffness, and the tethers' springs and dampers): stable at the fluid's own time "
         "step for stiff solids (doc/ifem.md). Needs Fluid/Linear solver = direct and one "
         "MPI rank.");
+      prm.declare_entry(
+        "Semi-implicit solver",
+        "capacitance",
+        Patterns::Selection("capacitance|gmres"),
+        "How the fluid's system with the semi-implicit coupling's term Phi^T C Phi is solved. "
+        "capacitance: exactly, with the fluid's own factorisation, through the dense "
+        "capacitance matrix I + S C of the solid's points (S = Phi J^{-1} Phi^T; the columns of "
+        "J^{-1} on the fluid nodes the kernels reach are computed once): two "
+        "back-substitutions and a dense LU of size dim x solid nodes per step, whatever the "
+        "stiffness; for steps whose fluid matrix is new (the first two of BDF2) GMRES is "
+        "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
+        "'Refactorisation iterations' says (cheap only while the solid hardly moves).");
       prm.declare_entry("Semi-implicit tolerance",
                         "1e-10",
                         Patterns::Double(0),
@@ -95,6 +107,7 @@ namespace ifem
     {
       scheme = prm.get("Coupling scheme") == "semi-implicit" ? Scheme::semi_implicit :
                                                                Scheme::explicit_force;
+      semi_implicit_solve.capacitance = prm.get("Semi-implicit solver") == "capacitance";
       semi_implicit_solve.relative_tolerance = prm.get_double("Semi-implicit tolerance");
       semi_implicit_solve.refactorisation_iterations =
         prm.get_integer("Refactorisation iterations");

@@ -152,8 +152,11 @@ namespace ifem
       if (semi_implicit)
         {
           out << "  coupling scheme: semi-implicit (Phi^T ((1 - rho/rho_s) M/dt + dt K) Phi "
-                 "in the fluid's matrix; GMRES to "
-              << parameters.semi_implicit_solve.relative_tolerance
+                 "in the fluid's matrix; ";
+          if (parameters.semi_implicit_solve.capacitance)
+            out << "solved with the capacitance matrix once the fluid's matrix stays, before "
+                   "that ";
+          out << "GMRES to " << parameters.semi_implicit_solve.relative_tolerance
               << " preconditioned by its factorisation, renewed ";
           if (parameters.semi_implicit_solve.refactorisation_iterations > 0)
             out << "after more than "
@@ -465,8 +468,9 @@ namespace ifem
               << std::fixed << std::setprecision(2)
               << double(stats.iterations) / std::max(stats.solves, 1u) << " per solve (max "
               << stats.max_iterations << "), " << stats.factorisations
-              << " factorisations of J + L (" << stats.nonzeros << " non-zeros)"
-              << std::defaultfloat << "\n";
+              << " factorisations of J + L (" << stats.nonzeros << " non-zeros); "
+              << stats.capacitance_solves << " capacitance solves, "
+              << stats.capacitance_columns << " columns of J^-1" << std::defaultfloat << "\n";
       }
     if (options.print_timing)
       pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()

@@ -281,9 +281,11 @@ namespace ifem
         {
           TimerOutput::Scope scope(timer, "ifem: force (23a)");
           // the step's force at the new velocity: F = F_rem - C v_s^{n+1}
-          immersed_operator->vmult_solid(force, solid.velocity);
-          force.sadd(-1., 1., remainder);
-          immersed_operator->dofs_to_points(force, force_at_points);
+          Vector<double> remainder_at_points;
+          immersed_operator->dofs_to_points(remainder, remainder_at_points);
+          immersed_operator->vmult_points(force_at_points, velocity_at_points);
+          force_at_points.sadd(-1., 1., remainder_at_points);
+          immersed_operator->points_to_dofs(force_at_points, force);
         }
         if (parameters.check_power_identity)
           {

@@ -3,6 +3,8 @@
 #include <ifem/base/input_error.h>
 #include <ifem/ifem/immersed_solid_operator.h>
 
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
 #include <unordered_map>
 
 namespace ifem
@@ -31,12 +33,21 @@ namespace ifem
                                   const double                dt,
                                   const Vector<double>       &diagonal)
   {
-    if (C.empty() || &C.get_sparsity_pattern() != &K.get_sparsity_pattern())
-      C.reinit(K.get_sparsity_pattern());
-    C.copy_from(K);
-    C *= dt;
-    for (unsigned int i = 0; i < C.m(); ++i)
-      C.diag_element(i) += diagonal[i];
+    if (point_sparsity.n_rows() != dof_to_point.size())
+      {
+        DynamicSparsityPattern dsp(dof_to_point.size());
+        for (unsigned int i = 0; i < K.m(); ++i)
+          for (auto it = K.begin(i); it != K.end(i); ++it)
+            dsp.add(dof_to_point[i], dof_to_point[it->column()]);
+        point_sparsity.copy_from(dsp);
+        C.reinit(point_sparsity);
+      }
+    C = 0;
+    for (unsigned int i = 0; i < K.m(); ++i)
+      for (auto it = K.begin(i); it != K.end(i); ++it)
+        C.add(dof_to_point[i], dof_to_point[it->column()], dt * it->value());
+    for (unsigned int i = 0; i < diagonal.size(); ++i)
+      C.add(dof_to_point[i], dof_to_point[i], diagonal[i]);
   }
 
 
@@ -67,7 +78,7 @@ namespace ifem
 
   template <int dim>
   void
-  ImmersedSolidOperator<dim>::vmult_solid(Vector<double> &z, const Vector<double> &y) const
+  ImmersedSolidOperator<dim>::vmult_points(Vector<double> &z, const Vector<double> &y) const
   {
     z.reinit(y.size(), true);
     C.vmult(z, y);
@@ -80,10 +91,46 @@ namespace ifem
   ImmersedSolidOperator<dim>::vmult_add(VectorType &dst, const VectorType &src) const
   {
     coupling.interpolate(src, y_points);
-    points_to_dofs(y_points, y_dofs);
-    vmult_solid(z_dofs, y_dofs);
-    dofs_to_points(z_dofs, z_points);
+    vmult_points(z_points, y_points);
     coupling.spread(z_points, dst);
+  }
+
+
+
+  template <int dim>
+  void
+  ImmersedSolidOperator<dim>::update_row_index() const
+  {
+    row_of_point.assign(point_to_dof.size() / dim, -1);
+    for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
+      row_of_point[coupling.local_row_point(r)] = r;
+    for (const int r : row_of_point)
+      AssertThrow(r >= 0,
+                  ExcMessage("ImmersedSolidOperator: a solid point's row of Phi is on "
+                             "another rank (the semi-implicit coupling runs on one MPI "
+                             "rank)"));
+  }
+
+
+
+  template <int dim>
+  void
+  ImmersedSolidOperator<dim>::factor_row(const unsigned int                    i,
+                                         std::vector<types::global_dof_index> &dofs,
+                                         std::vector<double>                  &weights) const
+  {
+    if (i == 0)
+      update_row_index(); // the particles may have been re-sorted since the last call
+    const unsigned int I = i / dim, c = i % dim;
+    const auto        &nodes = coupling.get_nodes();
+    const auto         row   = coupling.local_row(row_of_point[I]);
+    dofs.resize(row.size());
+    weights.resize(row.size());
+    for (unsigned int k = 0; k < row.size(); ++k)
+      {
+        dofs[k]    = nodes.dofs[row[k].first][c];
+        weights[k] = row[k].second;
+      }
   }
 
 
@@ -92,10 +139,7 @@ namespace ifem
   void
   ImmersedSolidOperator<dim>::for_each_block(const BlockFunction &block) const
   {
-    const unsigned int n_points = point_to_dof.size() / dim;
-    std::vector<int>   row_of_point(n_points, -1);
-    for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
-      row_of_point[coupling.local_row_point(r)] = r;
+    update_row_index();
     const auto &nodes = coupling.get_nodes();
 
     std::unordered_map<unsigned int, unsigned int> slot_of_node; // fluid node -> column slot
@@ -109,30 +153,17 @@ namespace ifem
         slot_of_node.clear();
         column_nodes.clear();
         for (unsigned int c = 0; c < dim; ++c)
-          for (auto it = C.begin(point_to_dof[dim * I + c]);
-               it != C.end(point_to_dof[dim * I + c]);
-               ++it)
-            {
-              const unsigned int K   = dof_to_point[it->column()] / dim;
-              const int          r_K = row_of_point[K];
-              AssertThrow(r_K >= 0,
-                          ExcMessage("ImmersedSolidOperator: a solid point's row of Phi is "
-                                     "on another rank (the semi-implicit coupling runs on "
-                                     "one MPI rank)"));
-              for (const auto &[k, w] : coupling.local_row(r_K))
-                if (slot_of_node.emplace(k, column_nodes.size()).second)
-                  column_nodes.push_back(k);
-            }
+          for (auto it = C.begin(dim * I + c); it != C.end(dim * I + c); ++it)
+            for (const auto &[k, w] : coupling.local_row(row_of_point[it->column() / dim]))
+              if (slot_of_node.emplace(k, column_nodes.size()).second)
+                column_nodes.push_back(k);
 
         // G = (C Phi)_I: dim rows, dim * |columns| columns
         G.reinit(dim, dim * column_nodes.size());
         for (unsigned int c = 0; c < dim; ++c)
-          for (auto it = C.begin(point_to_dof[dim * I + c]);
-               it != C.end(point_to_dof[dim * I + c]);
-               ++it)
+          for (auto it = C.begin(dim * I + c); it != C.end(dim * I + c); ++it)
             {
-              const unsigned int p = dof_to_point[it->column()];
-              const unsigned int K = p / dim, d = p % dim;
+              const unsigned int K = it->column() / dim, d = it->column() % dim;
               for (const auto &[k, w] : coupling.local_row(row_of_point[K]))
                 G(c, dim * slot_of_node[k] + d) += it->value() * w;
             }

@@ -3,6 +3,7 @@
 #include <deal.II/base/types.h>
 
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
@@ -49,6 +50,33 @@ namespace ifem
        */
       virtual void
       for_each_block(const BlockFunction &block) const = 0;
+
+      /** @name L in factored form, L = P^T C P, P with few rows, C small and sparse */
+      /** @{ */
+      /** The number of rows of P (0: no factored form). */
+      virtual unsigned int
+      n_factor_rows() const
+      {
+        return 0;
+      }
+      /** Row @p i of P: its fluid DoFs and weights (unconstrained); asked for in the order
+       * i = 0, 1, ... */
+      virtual void
+      factor_row(const unsigned int                    i,
+                 std::vector<types::global_dof_index> &dofs,
+                 std::vector<double>                  &weights) const
+      {
+        (void)i;
+        dofs.clear();
+        weights.clear();
+      }
+      /** C, n_factor_rows() square (nullptr: no factored form). */
+      virtual const SparseMatrix<double> *
+      middle_matrix() const
+      {
+        return nullptr;
+      }
+      /** @} */
     };
 
 
@@ -64,6 +92,11 @@ namespace ifem
      */
     struct AddedOperatorSolve
     {
+      /**
+       * With a constant fluid matrix J and an operator in factored form, solve each step
+       * exactly by the capacitance matrix of L (CapacitanceSolver) instead of GMRES.
+       */
+      bool         capacitance               = true;
       double       relative_tolerance        = 1e-10;
       unsigned int refactorisation_iterations = 0;
       unsigned int max_iterations            = 100;

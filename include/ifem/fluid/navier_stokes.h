@@ -22,6 +22,7 @@
 
 #include <ifem/fluid/added_operator.h>
 #include <ifem/fluid/boundary_conditions.h>
+#include <ifem/fluid/capacitance_solver.h>
 #include <ifem/fluid/fluid_parameters.h>
 
 #include <array>
@@ -127,6 +128,8 @@ namespace ifem
         unsigned int max_iterations = 0; ///< of one solve
         unsigned int factorisations = 0;
         std::size_t  nonzeros       = 0; ///< of the last factorised matrix J + L
+        unsigned int capacitance_solves  = 0; ///< exact solves with J's factorisation
+        unsigned int capacitance_columns = 0; ///< columns of J^{-1} they computed
       };
       const AddedOperatorStatistics &
       added_operator_statistics() const
@@ -381,6 +384,8 @@ namespace ifem
       std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
       std::unique_ptr<SolverControl>                  coupled_control;
       bool coupled_factorisation_stale = true; ///< renew before the next solve
+      std::unique_ptr<CapacitanceSolver> capacitance; ///< for a constant J
+      bool direct_solver_is_current = false; ///< direct_solver holds J of this step
       double       factorisation_time             = 0; ///< wall time of the last one
       double       extra_iteration_time           = 0; ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0; ///< of the first solve after it

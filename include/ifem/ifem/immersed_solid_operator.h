@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include <ifem/coupling/coupling_operator.h>
@@ -18,12 +19,14 @@ namespace ifem
    *   L = Phi^T C Phi,   C = dt K + diag(d),
    *
    * Phi the coupling's current interpolation map (solid points = the solid's nodes), K the
-   * solid's tangent stiffness at the step's start and d per solid DoF the excess inertia
+   * solid's tangent stiffness at the step's start and d the excess inertia
    * (1 - rho/rho_s) m / dt plus the tethers' k dt + c. The interaction force of the step is
    * then F = F_rem - C Phi v^{n+1}, and L v^{n+1} is minus its spread part.
    *
-   * C is held per solid DoF; the coupling's point vectors (dim * node + component) are
-   * mapped to it. for_each_block() needs every row of Phi on the rank (one MPI rank).
+   * C is held in the coupling's point numbering (dim * node + component); solid DoF vectors
+   * are mapped to it. The factored form (P = Phi, middle matrix C) serves the fluid's
+   * capacitance solve. for_each_block() and factor_row() need every row of Phi on the rank
+   * (one MPI rank).
    */
   template <int dim>
   class ImmersedSolidOperator : public fluid::AddedOperator
@@ -33,13 +36,13 @@ namespace ifem
     ImmersedSolidOperator(const coupling::CouplingOperator<dim> &coupling,
                           const solid::LagrangianSolid<dim>     &solid);
 
-    /** C = dt K + diag(@p diagonal) (per solid DoF). */
+    /** C = dt K + diag(@p diagonal), K and @p diagonal per solid DoF. */
     void
     set(const SparseMatrix<double> &K, const double dt, const Vector<double> &diagonal);
 
-    /** @p z = C @p y, per solid DoF. */
+    /** @p z = C @p y, point vectors. */
     void
-    vmult_solid(Vector<double> &z, const Vector<double> &y) const;
+    vmult_points(Vector<double> &z, const Vector<double> &y) const;
 
     /** dst += Phi^T C Phi src. */
     void
@@ -50,6 +53,21 @@ namespace ifem
     void
     for_each_block(const BlockFunction &block) const override;
 
+    unsigned int
+    n_factor_rows() const override
+    {
+      return dof_to_point.size();
+    }
+    void
+    factor_row(const unsigned int                    i,
+               std::vector<types::global_dof_index> &dofs,
+               std::vector<double>                  &weights) const override;
+    const SparseMatrix<double> *
+    middle_matrix() const override
+    {
+      return &C;
+    }
+
     /** Point vector (dim * node + component) to solid DoF vector, and back. */
     void
     points_to_dofs(const Vector<double> &points, Vector<double> &dofs) const;
@@ -57,10 +75,16 @@ namespace ifem
     dofs_to_points(const Vector<double> &dofs, Vector<double> &points) const;
 
   private:
+    /** The local row of Phi of each point (every point is local: one rank). */
+    void
+    update_row_index() const;
+
     const coupling::CouplingOperator<dim> &coupling;
     std::vector<types::global_dof_index>   point_to_dof;
     std::vector<unsigned int>              dof_to_point;
-    SparseMatrix<double>                   C;
-    mutable Vector<double>                 y_points, z_points, y_dofs, z_dofs;
+    SparsityPattern                        point_sparsity;
+    SparseMatrix<double>                   C; ///< point numbering
+    mutable std::vector<int>               row_of_point;
+    mutable Vector<double>                 y_points, z_points;
   };
 } // namespace ifem

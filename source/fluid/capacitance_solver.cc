@@ -1,0 +1,169 @@
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <ifem/fluid/capacitance_solver.h>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    CapacitanceSolver::CapacitanceSolver(const AffineConstraints<double> &constraints,
+                                         TimerOutput                     &timer)
+      : constraints(constraints)
+      , timer(timer)
+    {}
+
+
+
+    void
+    CapacitanceSolver::clear()
+    {
+      column_of_dof.clear();
+      column_dofs.clear();
+      columns.clear();
+      H.reinit(0, 0);
+    }
+
+
+
+    void
+    CapacitanceSolver::solve(TrilinosWrappers::SolverDirect &J_solver,
+                             const AddedOperator            &L,
+                             VectorType                     &x,
+                             const VectorType               &r)
+    {
+      const SparseMatrix<double> *C = L.middle_matrix();
+      Assert(C != nullptr && C->m() == L.n_factor_rows(), ExcInternalError());
+
+      // P with condensed columns, and the columns of J^{-1} its band needs
+      std::vector<std::vector<std::pair<types::global_dof_index, double>>> dof_rows(
+        L.n_factor_rows());
+      {
+        std::vector<types::global_dof_index>                 dofs;
+        std::vector<double>                                  weights;
+        std::unordered_map<types::global_dof_index, double> row;
+        for (unsigned int i = 0; i < dof_rows.size(); ++i)
+          {
+            L.factor_row(i, dofs, weights);
+            row.clear();
+            for (unsigned int k = 0; k < dofs.size(); ++k)
+              if (!constraints.is_constrained(dofs[k]))
+                row[dofs[k]] += weights[k];
+              else if (const auto *entries = constraints.get_constraint_entries(dofs[k]))
+                for (const auto &[master, c] : *entries) // a Dirichlet DoF has none
+                  row[master] += c * weights[k];
+            dof_rows[i].assign(row.begin(), row.end());
+          }
+      }
+      {
+        std::vector<types::global_dof_index> missing;
+        for (const auto &row : dof_rows)
+          for (const auto &[dof, w] : row)
+            if (column_of_dof.find(dof) == column_of_dof.end())
+              {
+                column_of_dof.emplace(dof, column_dofs.size() + missing.size());
+                missing.push_back(dof);
+              }
+        if (!missing.empty())
+          {
+            TimerOutput::Scope scope(timer, "fluid: capacitance columns J^-1 e_b");
+            VectorType         e(r), column(r);
+            for (const auto dof : missing)
+              {
+                e       = 0;
+                e[dof]  = 1;
+                e.compress(VectorOperation::insert);
+                J_solver.solve(column, e);
+                columns.emplace_back(column);
+                column_dofs.push_back(dof);
+              }
+            // H^T(c', c) = (J^{-1})_{dof c, dof c'}: row c' is column c' on the band
+            H.reinit(columns.size(), columns.size());
+            for (unsigned int c1 = 0; c1 < columns.size(); ++c1)
+              for (unsigned int c = 0; c < columns.size(); ++c)
+                H(c1, c) = columns[c1][column_dofs[c]];
+          }
+      }
+
+      TimerOutput::Scope scope(timer, "fluid: capacitance solve");
+      rows.resize(dof_rows.size());
+      for (unsigned int i = 0; i < dof_rows.size(); ++i)
+        {
+          rows[i].clear();
+          for (const auto &[dof, w] : dof_rows[i])
+            rows[i].emplace_back(column_of_dof[dof], w);
+        }
+      const unsigned int n  = rows.size();
+      const unsigned int nb = columns.size();
+
+      // TT = P H^T (n x nb): row k = sum over row k of P of w H^T(c, :)
+      FullMatrix<double> TT(n, nb);
+      for (unsigned int k = 0; k < n; ++k)
+        for (const auto &[c, w] : rows[k])
+          {
+            const double *h = &H(c, 0);
+            double       *t = &TT(k, 0);
+            for (unsigned int b = 0; b < nb; ++b)
+              t[b] += w * h[b];
+          }
+      // S = P J^{-1} P^T: S(i, k) = sum over row i of P of w TT(k, c)
+      FullMatrix<double> S(n, n);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const double *tt_k = &TT(k, 0);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              double s = 0;
+              for (const auto &[c, w] : rows[i])
+                s += w * tt_k[c];
+              S(i, k) = s;
+            }
+        }
+      // M = I + S C, row by row (C's rows copied to flat arrays once)
+      std::vector<unsigned int> c_offsets(n + 1, 0), c_columns;
+      std::vector<double>       c_values;
+      c_columns.reserve(C->n_nonzero_elements());
+      c_values.reserve(C->n_nonzero_elements());
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          for (auto it = C->begin(k); it != C->end(k); ++it)
+            {
+              c_columns.push_back(it->column());
+              c_values.push_back(it->value());
+            }
+          c_offsets[k + 1] = c_columns.size();
+        }
+      FullMatrix<double> M(n, n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double       *m_i = &M(i, 0);
+          const double *s_i = &S(i, 0);
+          m_i[i]            = 1;
+          for (unsigned int k = 0; k < n; ++k)
+            if (const double s = s_i[k]; s != 0)
+              for (unsigned int e = c_offsets[k]; e < c_offsets[k + 1]; ++e)
+                m_i[c_columns[e]] += s * c_values[e];
+        }
+      LAPACKFullMatrix<double> capacitance(n, n);
+      capacitance = M;
+      capacitance.compute_lu_factorization();
+
+      // z = J^{-1} r, (I + S C) y = P z, x = z - J^{-1} P^T C y
+      J_solver.solve(x, r);
+      Vector<double> y(n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (const auto &[c, w] : rows[i])
+          y[i] += w * x[column_dofs[c]];
+      capacitance.solve(y);
+      Vector<double> q(n);
+      C->vmult(q, y);
+      VectorType b(r), z(r);
+      b = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        for (const auto &[c, w] : rows[i])
+          b[column_dofs[c]] += w * q[i];
+      b.compress(VectorOperation::add);
+      J_solver.solve(z, b);
+      x -= z;
+    }
+  } // namespace fluid
+} // namespace ifem
