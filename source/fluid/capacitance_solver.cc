@@ -1,5 +1,7 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 
+#include <Amesos.h>
+
 #include <ifem/fluid/capacitance_solver.h>
 
 namespace ifem
@@ -7,16 +9,57 @@ namespace ifem
   namespace fluid
   {
     CapacitanceSolver::CapacitanceSolver(const AffineConstraints<double> &constraints,
+                                         const std::string               &package,
                                          TimerOutput                     &timer)
-      : constraints(constraints)
+      : package(package)
+      , constraints(constraints)
       , timer(timer)
     {}
+
+
+
+    CapacitanceSolver::~CapacitanceSolver()
+    {
+      clear();
+    }
+
+
+
+    void
+    CapacitanceSolver::factorise(const TrilinosWrappers::SparseMatrix &J)
+    {
+      clear();
+      TimerOutput::Scope scope(timer, "fluid: factorise (direct)");
+      map     = std::make_unique<Epetra_Map>(J.trilinos_matrix().RowMap());
+      problem = std::make_unique<Epetra_LinearProblem>();
+      problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&J.trilinos_matrix()));
+      Amesos factory;
+      AssertThrow(factory.Query(package.c_str()),
+                  ExcMessage("the direct solver package " + package + " is not available"));
+      solver.reset(factory.Create(package.c_str(), *problem));
+      AssertThrow(solver->SymbolicFactorization() == 0 &&
+                    solver->NumericFactorization() == 0,
+                  ExcMessage("the factorisation of the fluid's matrix failed"));
+    }
+
+
+
+    void
+    CapacitanceSolver::back_substitute(Epetra_MultiVector &x, const Epetra_MultiVector &b)
+    {
+      problem->SetLHS(&x);
+      problem->SetRHS(const_cast<Epetra_MultiVector *>(&b));
+      AssertThrow(solver->Solve() == 0, ExcMessage("back-substitution failed"));
+    }
 
 
 
     void
     CapacitanceSolver::clear()
     {
+      solver.reset(); // before the problem it refers to
+      problem.reset();
+      map.reset();
       column_of_dof.clear();
       column_dofs.clear();
       columns.clear();
@@ -26,11 +69,9 @@ namespace ifem
 
 
     void
-    CapacitanceSolver::solve(TrilinosWrappers::SolverDirect &J_solver,
-                             const AddedOperator            &L,
-                             VectorType                     &x,
-                             const VectorType               &r)
+    CapacitanceSolver::solve(const AddedOperator &L, VectorType &x, const VectorType &r)
     {
+      Assert(is_factorised(), ExcInternalError());
       const SparseMatrix<double> *C = L.middle_matrix();
       Assert(C != nullptr && C->m() == L.n_factor_rows(), ExcInternalError());
 
@@ -66,15 +107,24 @@ namespace ifem
         if (!missing.empty())
           {
             TimerOutput::Scope scope(timer, "fluid: capacitance columns J^-1 e_b");
-            VectorType         e(r), column(r);
-            for (const auto dof : missing)
+            // in blocks of right-hand sides (one back-substitution each, BLAS 3)
+            constexpr unsigned int block = 128;
+            for (unsigned int first = 0; first < missing.size(); first += block)
               {
-                e       = 0;
-                e[dof]  = 1;
-                e.compress(VectorOperation::insert);
-                J_solver.solve(column, e);
-                columns.emplace_back(column);
-                column_dofs.push_back(dof);
+                const unsigned int m =
+                  std::min<unsigned int>(block, missing.size() - first);
+                Epetra_MultiVector e(*map, m), z(*map, m);
+                for (unsigned int j = 0; j < m; ++j)
+                  e.ReplaceGlobalValue(static_cast<int>(missing[first + j]), j, 1.0);
+                back_substitute(z, e);
+                for (unsigned int j = 0; j < m; ++j)
+                  {
+                    Vector<double> column(z.GlobalLength());
+                    for (int i = 0; i < z.MyLength(); ++i)
+                      column[map->GID(i)] = z[j][i];
+                    columns.push_back(std::move(column));
+                    column_dofs.push_back(missing[first + j]);
+                  }
               }
             // H^T(c', c) = (J^{-1})_{dof c, dof c'}: row c' is column c' on the band
             H.reinit(columns.size(), columns.size());
@@ -148,7 +198,7 @@ namespace ifem
       capacitance.compute_lu_factorization();
 
       // z = J^{-1} r, (I + S C) y = P z, x = z - J^{-1} P^T C y
-      J_solver.solve(x, r);
+      back_substitute(x.trilinos_vector(), r.trilinos_vector());
       Vector<double> y(n);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
@@ -162,7 +212,7 @@ namespace ifem
         for (const auto &[c, w] : rows[i])
           b[column_dofs[c]] += w * q[i];
       b.compress(VectorOperation::add);
-      J_solver.solve(z, b);
+      back_substitute(z.trilinos_vector(), b.trilinos_vector());
       x -= z;
     }
   } // namespace fluid

@@ -245,8 +245,7 @@ namespace ifem
       present_solution = owned;
       old_solution     = owned;
       accept_solution();
-      matrix_is_factorised     = false;
-      direct_solver_is_current = false;
+      matrix_is_factorised = false;
       if (capacitance)
         capacitance->clear();
       n_steps_taken = 0;
@@ -674,7 +673,9 @@ namespace ifem
       if (op != nullptr && settings.capacitance && op->n_factor_rows() > 0)
         {
           if (!capacitance)
-            capacitance = std::make_unique<CapacitanceSolver>(zero_constraints, timer);
+            capacitance = std::make_unique<CapacitanceSolver>(zero_constraints,
+                                                              parameters.direct_solver_package,
+                                                              timer);
         }
       else
         capacitance.reset();
@@ -1110,15 +1111,11 @@ namespace ifem
                 {
                   // J + L is factorised when needed, J only when it stays
                   coupled_factorisation_stale = true;
-                  direct_solver_is_current    = false;
                   if (capacitance)
                     capacitance->clear();
                 }
               else
-                {
-                  factorise_or_prepare();
-                  direct_solver_is_current = true;
-                }
+                factorise_or_prepare();
               matrix_is_factorised   = true;
               factorised_coefficient = this_form.mass_coefficient;
               factorised_convection  = this_form.convection;
@@ -1128,13 +1125,10 @@ namespace ifem
           if (added_operator && capacitance && !matrix_changes &&
               added_operator->n_factor_rows() > 0)
             {
-              if (!direct_solver_is_current)
-                {
-                  factorise_or_prepare();
-                  direct_solver_is_current = true;
-                }
+              if (!capacitance->is_factorised())
+                capacitance->factorise(system_matrix);
               const unsigned int n_columns = capacitance->n_columns();
-              capacitance->solve(*direct_solver, *added_operator, update, system_rhs);
+              capacitance->solve(*added_operator, update, system_rhs);
               ++added_statistics.capacitance_solves;
               added_statistics.capacitance_columns += capacitance->n_columns() - n_columns;
               last_linear_iterations = 0;

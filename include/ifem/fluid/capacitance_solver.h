@@ -5,11 +5,19 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <ifem/fluid/added_operator.h>
 
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
+#include <Epetra_Map.h>
+#include <Epetra_MultiVector.h>
+
+#include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -28,7 +36,8 @@ namespace ifem
      * P touches, the band B: the columns J^{-1} e_b, b in B, are computed once (one
      * back-substitution each; new ones as the band grows) and kept while J stays the same.
      * A step then costs two back-substitutions, the products S = P_B H P_B^T and S C, and
-     * the LU factorisation of the dense I + S C (size: rows of P). Nothing is iterated, so
+     * the LU factorisation of the dense I + S C (size: rows of P); new columns are computed
+     * together, as one multi-vector back-substitution. Nothing is iterated, so
      * the cost does not grow with the solid's stiffness or motion, unlike a factorisation
      * of J + L reused as a preconditioner.
      *
@@ -41,22 +50,33 @@ namespace ifem
     public:
       using VectorType = TrilinosWrappers::MPI::Vector;
 
-      /** @p constraints: the fluid's homogeneous constraints; the objects must outlive this. */
-      CapacitanceSolver(const AffineConstraints<double> &constraints, TimerOutput &timer);
+      /**
+       * @p constraints: the fluid's homogeneous constraints; @p package the Amesos direct
+       * solver. The objects must outlive this one.
+       */
+      CapacitanceSolver(const AffineConstraints<double> &constraints,
+                        const std::string               &package,
+                        TimerOutput                     &timer);
+      ~CapacitanceSolver();
 
-      /** Forgets the columns of J^{-1} (J has changed). */
+      /** Factorises @p J (which must outlive the factorisation); forgets the columns. */
+      void
+      factorise(const TrilinosWrappers::SparseMatrix &J);
+
+      /** True after factorise(), false after clear(). */
+      bool
+      is_factorised() const
+      {
+        return solver != nullptr;
+      }
+
+      /** Forgets the factorisation and the columns of J^{-1} (J has changed). */
       void
       clear();
 
-      /**
-       * Solves (J + L) x = r, @p J_solver holding the factorisation of J. @p x and @p r
-       * are owned fluid vectors.
-       */
+      /** Solves (J + L) x = r. @p x and @p r are owned fluid vectors. */
       void
-      solve(TrilinosWrappers::SolverDirect &J_solver,
-            const AddedOperator            &L,
-            VectorType                     &x,
-            const VectorType               &r);
+      solve(const AddedOperator &L, VectorType &x, const VectorType &r);
 
       /** The number of columns of J^{-1} computed since the last clear(). */
       unsigned int
@@ -66,6 +86,14 @@ namespace ifem
       }
 
     private:
+      /** x = J^{-1} b (@p x and @p b: multi-vectors on J's row map). */
+      void
+      back_substitute(Epetra_MultiVector &x, const Epetra_MultiVector &b);
+
+      std::string                           package;
+      std::unique_ptr<Epetra_LinearProblem> problem;
+      std::unique_ptr<Amesos_BaseSolver>    solver;
+      std::unique_ptr<Epetra_Map>           map;
       const AffineConstraints<double> &constraints;
       TimerOutput                     &timer;
 

@@ -385,7 +385,6 @@ namespace ifem
       std::unique_ptr<SolverControl>                  coupled_control;
       bool coupled_factorisation_stale = true; ///< renew before the next solve
       std::unique_ptr<CapacitanceSolver> capacitance; ///< for a constant J
-      bool direct_solver_is_current = false; ///< direct_solver holds J of this step
       double       factorisation_time             = 0; ///< wall time of the last one
       double       extra_iteration_time           = 0; ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0; ///< of the first solve after it
