@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Leaflet tip displacement and velocity against time (the paper's Figs. 13 and 14) from the
-solid_quantities.csv of leaflet runs (the tracked point 0 is the tip).
+solid_quantities.csv of leaflet runs (the tracked point 0 is the tip), and for each run the
+amplitudes over its second half (the second of two periods): max |u| - the displacement's
+magnitude -, and max |v|, printed as a table (for the trends against Re and St).
 
-Usage: leaflet_figures.py OUT.png LABEL=CSV [LABEL=CSV ...]   (matplotlib; /usr/bin/python3)
+Usage: leaflet_figures.py [--title=TEXT] OUT.png LABEL=CSV [LABEL=CSV ...]
+       (matplotlib; /usr/bin/python3)
 """
 import csv
 import sys
@@ -14,10 +17,15 @@ import matplotlib.pyplot as plt
 
 
 def main():
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    title = "Leaflet tip (cf. the paper's Figs. 13-14), explicit coupling, dt = 2e-6"
+    if args and args[0].startswith("--title="):
+        title = args.pop(0)[len("--title="):]
+    if len(args) < 2:
         sys.exit(__doc__)
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
-    for arg in sys.argv[2:]:
+    print("%-24s %12s %12s %12s %12s" % ("run", "t_end", "max |u|", "max |v|", "u_x range"))
+    for arg in args[1:]:
         label, path = arg.rsplit("=", 1)
         with open(path) as f:
             reader = csv.reader(f)
@@ -32,6 +40,14 @@ def main():
             "tip velocity v_x [cm/s]": [r[v] for r in rows],
             "tip velocity v_y [cm/s]": [r[v + 1] for r in rows],
         }
+        half = [i for i, ti in enumerate(t) if ti >= t[-1] / 2]
+        ux, uy = series["tip displacement u_x [cm]"], series["tip displacement u_y [cm]"]
+        vx, vy = series["tip velocity v_x [cm/s]"], series["tip velocity v_y [cm/s]"]
+        print("%-24s %12.4g %12.4g %12.4g %12.4g" % (
+            label, t[-1],
+            max((ux[i] ** 2 + uy[i] ** 2) ** 0.5 for i in half),
+            max((vx[i] ** 2 + vy[i] ** 2) ** 0.5 for i in half),
+            max(ux[i] for i in half) - min(ux[i] for i in half)))
         for ax, (name, values) in zip(axes.flat, series.items()):
             ax.plot(t, values, label=label)
             ax.set_ylabel(name)
@@ -39,9 +55,9 @@ def main():
     for ax in axes[1]:
         ax.set_xlabel("t [s]")
     axes[0][0].legend(fontsize=8)
-    fig.suptitle("Leaflet tip (cf. the paper's Figs. 13-14), explicit coupling, dt = 2e-6")
+    fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(sys.argv[1], dpi=110)
+    fig.savefig(args[0], dpi=110)
 
 
 if __name__ == "__main__":
