@@ -63,13 +63,16 @@ namespace ifem
       column_of_dof.clear();
       column_dofs.clear();
       columns.clear();
-      H.reinit(0, 0);
+      G.reinit(0, 0);
     }
 
 
 
     void
-    CapacitanceSolver::solve(const AddedOperator &L, VectorType &x, const VectorType &r)
+    CapacitanceSolver::solve(const AddedOperator   &L,
+                             VectorType            &x,
+                             const VectorType      &r,
+                             const CapacitanceSpace space)
     {
       Assert(is_factorised(), ExcInternalError());
       const SparseMatrix<double> *C = L.middle_matrix();
@@ -126,37 +129,75 @@ namespace ifem
                     column_dofs.push_back(missing[first + j]);
                   }
               }
-            // H^T(c', c) = (J^{-1})_{dof c, dof c'}: row c' is column c' on the band
-            H.reinit(columns.size(), columns.size());
-            for (unsigned int c1 = 0; c1 < columns.size(); ++c1)
-              for (unsigned int c = 0; c < columns.size(); ++c)
-                H(c1, c) = columns[c1][column_dofs[c]];
+            // G(a, c) = (J^{-1})_{dof a, dof c}: column c of G is column c on the band
+            G.reinit(columns.size(), columns.size());
+            for (unsigned int c = 0; c < columns.size(); ++c)
+              for (unsigned int a = 0; a < columns.size(); ++a)
+                G(a, c) = columns[c][column_dofs[a]];
           }
       }
 
       TimerOutput::Scope scope(timer, "fluid: capacitance solve");
       rows.resize(dof_rows.size());
+      std::size_t n_entries = 0;
       for (unsigned int i = 0; i < dof_rows.size(); ++i)
         {
           rows[i].clear();
           for (const auto &[dof, w] : dof_rows[i])
             rows[i].emplace_back(column_of_dof[dof], w);
+          n_entries += rows[i].size();
         }
+      // Estimated work of the two forms (k: entries per row of P, c: of C): the point
+      // space's loops for P G^T, S and S C and its LU, against the band's W, its GEMM W G
+      // and its LU; the band's BLAS-3 work counted at a third (measured on the leaflets:
+      // the estimate then orders the two as their wall times do)
+      const double n          = rows.size();
+      const double nb         = columns.size();
+      const double k          = n_entries / std::max(n, 1.);
+      const double c          = C->n_nonzero_elements() / std::max(n, 1.);
+      const double point_cost = 2. / 3. * n * n * n + n * k * nb + n * n * (k + c);
+      const double band_cost  = (2. + 2. / 3.) * nb * nb * nb / 3. + n * k * c * k;
+      last_space = space;
+      if (space == CapacitanceSpace::automatic)
+        last_space =
+          band_cost < point_cost ? CapacitanceSpace::fluid_band : CapacitanceSpace::solid_points;
+      last_size = last_space == CapacitanceSpace::fluid_band ? columns.size() : rows.size();
+
+      // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system
+      back_substitute(x.trilinos_vector(), r.trilinos_vector());
+      VectorType b(r), z(r);
+      b = 0;
+      if (last_space == CapacitanceSpace::solid_points)
+        solve_in_point_space(*C, x, b);
+      else
+        solve_in_band_space(*C, x, b);
+      b.compress(VectorOperation::add);
+      back_substitute(z.trilinos_vector(), b.trilinos_vector());
+      x -= z;
+    }
+
+
+
+    void
+    CapacitanceSolver::solve_in_point_space(const SparseMatrix<double> &C,
+                                            const VectorType           &z,
+                                            VectorType                 &b)
+    {
       const unsigned int n  = rows.size();
       const unsigned int nb = columns.size();
 
-      // TT = P H^T (n x nb): row k = sum over row k of P of w H^T(c, :)
-      FullMatrix<double> TT(n, nb);
+      // TT = P G^T (n x nb): row k = sum over row k of P of w G(:, c)^T
+      TT.reinit(n, nb);
       for (unsigned int k = 0; k < n; ++k)
         for (const auto &[c, w] : rows[k])
           {
-            const double *h = &H(c, 0);
+            const double *g = &G(0, c);
             double       *t = &TT(k, 0);
-            for (unsigned int b = 0; b < nb; ++b)
-              t[b] += w * h[b];
+            for (unsigned int a = 0; a < nb; ++a)
+              t[a] += w * g[a];
           }
-      // S = P J^{-1} P^T: S(i, k) = sum over row i of P of w TT(k, c)
-      FullMatrix<double> S(n, n);
+      // S = P G P^T: S(i, k) = sum over row i of P of w TT(k, c)
+      S.reinit(n, n);
       for (unsigned int k = 0; k < n; ++k)
         {
           const double *tt_k = &TT(k, 0);
@@ -171,49 +212,92 @@ namespace ifem
       // M = I + S C, row by row (C's rows copied to flat arrays once)
       std::vector<unsigned int> c_offsets(n + 1, 0), c_columns;
       std::vector<double>       c_values;
-      c_columns.reserve(C->n_nonzero_elements());
-      c_values.reserve(C->n_nonzero_elements());
+      c_columns.reserve(C.n_nonzero_elements());
+      c_values.reserve(C.n_nonzero_elements());
       for (unsigned int k = 0; k < n; ++k)
         {
-          for (auto it = C->begin(k); it != C->end(k); ++it)
+          for (auto it = C.begin(k); it != C.end(k); ++it)
             {
               c_columns.push_back(it->column());
               c_values.push_back(it->value());
             }
           c_offsets[k + 1] = c_columns.size();
         }
-      FullMatrix<double> M(n, n);
+      capacitance.reinit(n, n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          double       *m_i = &M(i, 0);
           const double *s_i = &S(i, 0);
-          m_i[i]            = 1;
+          capacitance(i, i) += 1;
           for (unsigned int k = 0; k < n; ++k)
             if (const double s = s_i[k]; s != 0)
               for (unsigned int e = c_offsets[k]; e < c_offsets[k + 1]; ++e)
-                m_i[c_columns[e]] += s * c_values[e];
+                capacitance(i, c_columns[e]) += s * c_values[e];
         }
-      LAPACKFullMatrix<double> capacitance(n, n);
-      capacitance = M;
       capacitance.compute_lu_factorization();
 
-      // z = J^{-1} r, (I + S C) y = P z, x = z - J^{-1} P^T C y
-      back_substitute(x.trilinos_vector(), r.trilinos_vector());
+      // (I + S C) y = P z, b = P^T C y
       Vector<double> y(n);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
-          y[i] += w * x[column_dofs[c]];
+          y[i] += w * z[column_dofs[c]];
       capacitance.solve(y);
       Vector<double> q(n);
-      C->vmult(q, y);
-      VectorType b(r), z(r);
-      b = 0;
+      C.vmult(q, y);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
           b[column_dofs[c]] += w * q[i];
-      b.compress(VectorOperation::add);
-      back_substitute(z.trilinos_vector(), b.trilinos_vector());
-      x -= z;
+    }
+
+
+
+    void
+    CapacitanceSolver::solve_in_band_space(const SparseMatrix<double> &C,
+                                           const VectorType           &z,
+                                           VectorType                 &b)
+    {
+      const unsigned int n  = rows.size();
+      const unsigned int nb = columns.size();
+
+      // W = P^T C P (nb x nb), row of C by row: t = (C P)(i, :) on the columns it touches
+      W.reinit(nb, nb);
+      std::vector<double>       t(nb, 0.);
+      std::vector<char>         touched(nb, 0);
+      std::vector<unsigned int> touched_list;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          touched_list.clear();
+          for (auto it = C.begin(i); it != C.end(i); ++it)
+            for (const auto &[c, w] : rows[it->column()])
+              {
+                if (!touched[c])
+                  {
+                    touched[c] = 1;
+                    touched_list.push_back(c);
+                  }
+                t[c] += it->value() * w;
+              }
+          for (const auto &[a, w] : rows[i])
+            for (const unsigned int c : touched_list)
+              W(a, c) += w * t[c];
+          for (const unsigned int c : touched_list)
+            {
+              t[c]       = 0;
+              touched[c] = 0;
+            }
+        }
+      // (I + W G) u = W z_B, b = E u
+      capacitance.reinit(nb, nb);
+      W.mmult(capacitance, G);
+      for (unsigned int a = 0; a < nb; ++a)
+        capacitance(a, a) += 1;
+      capacitance.compute_lu_factorization();
+      Vector<double> z_band(nb), u(nb);
+      for (unsigned int a = 0; a < nb; ++a)
+        z_band[a] = z[column_dofs[a]];
+      W.vmult(u, z_band);
+      capacitance.solve(u);
+      for (unsigned int a = 0; a < nb; ++a)
+        b[column_dofs[a]] = u[a];
     }
   } // namespace fluid
 } // namespace ifem

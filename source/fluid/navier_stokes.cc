@@ -1128,8 +1128,14 @@ namespace ifem
               if (!capacitance->is_factorised())
                 capacitance->factorise(system_matrix);
               const unsigned int n_columns = capacitance->n_columns();
-              capacitance->solve(*added_operator, update, system_rhs);
+              capacitance->solve(*added_operator,
+                                 update,
+                                 system_rhs,
+                                 added_solve.capacitance_space);
               ++added_statistics.capacitance_solves;
+              if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
+                ++added_statistics.capacitance_band_solves;
+              added_statistics.capacitance_size = capacitance->last_system_size();
               added_statistics.capacitance_columns += capacitance->n_columns() - n_columns;
               last_linear_iterations = 0;
             }

@@ -31,6 +31,15 @@ namespace ifem
         "stiffness; for steps whose fluid matrix is new (the first two of BDF2) GMRES is "
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
         "'Refactorisation iterations' says (cheap only while the solid hardly moves).");
+      prm.declare_entry(
+        "Capacitance space",
+        "automatic",
+        Patterns::Selection("automatic|solid points|fluid band"),
+        "Where the capacitance solver forms its dense matrix: solid points, I + S C of size "
+        "dim x solid nodes; fluid band, I + W G of size the number of fluid velocity DoFs "
+        "the kernels reach (W = Phi^T C Phi and G = J^{-1} on them), which does not grow "
+        "when the solid is refined or of higher degree; automatic: the one with fewer "
+        "estimated flops (doc/ifem.md). Both give the same solution to round-off.");
       prm.declare_entry("Semi-implicit tolerance",
                         "1e-10",
                         Patterns::Double(0),
@@ -108,6 +117,13 @@ namespace ifem
       scheme = prm.get("Coupling scheme") == "semi-implicit" ? Scheme::semi_implicit :
                                                                Scheme::explicit_force;
       semi_implicit_solve.capacitance = prm.get("Semi-implicit solver") == "capacitance";
+      {
+        const std::string space = prm.get("Capacitance space");
+        semi_implicit_solve.capacitance_space =
+          space == "solid points" ? fluid::CapacitanceSpace::solid_points :
+          space == "fluid band"   ? fluid::CapacitanceSpace::fluid_band :
+                                    fluid::CapacitanceSpace::automatic;
+      }
       semi_implicit_solve.relative_tolerance = prm.get_double("Semi-implicit tolerance");
       semi_implicit_solve.refactorisation_iterations =
         prm.get_integer("Refactorisation iterations");

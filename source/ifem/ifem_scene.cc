@@ -469,7 +469,9 @@ namespace ifem
               << double(stats.iterations) / std::max(stats.solves, 1u) << " per solve (max "
               << stats.max_iterations << "), " << stats.factorisations
               << " factorisations of J + L (" << stats.nonzeros << " non-zeros); "
-              << stats.capacitance_solves << " capacitance solves, "
+              << stats.capacitance_solves << " capacitance solves ("
+              << stats.capacitance_band_solves << " in the fluid band's space; the last of size "
+              << stats.capacitance_size << "), "
               << stats.capacitance_columns << " columns of J^-1" << std::defaultfloat << "\n";
       }
     if (options.print_timing)

@@ -82,6 +82,18 @@ namespace ifem
 
 
     /**
+     * Where CapacitanceSolver forms its dense system: in the space of the added operator's
+     * factor rows (the solid's points, size dim x nodes) or of the fluid DoFs they reach
+     * (the band); automatic: the one with fewer estimated flops.
+     */
+    enum class CapacitanceSpace
+    {
+      automatic,
+      solid_points,
+      fluid_band
+    };
+
+    /**
      * How NavierStokes solves its linear systems while an AddedOperator is set: GMRES on
      * (J + L) with right preconditioning by a direct factorisation of (J + L_f), L_f the
      * operator as it was at the last factorisation. The factorisation is renewed when J
@@ -96,10 +108,11 @@ namespace ifem
        * With a constant fluid matrix J and an operator in factored form, solve each step
        * exactly by the capacitance matrix of L (CapacitanceSolver) instead of GMRES.
        */
-      bool         capacitance               = true;
-      double       relative_tolerance        = 1e-10;
-      unsigned int refactorisation_iterations = 0;
-      unsigned int max_iterations            = 100;
+      bool             capacitance                = true;
+      CapacitanceSpace capacitance_space          = CapacitanceSpace::automatic;
+      double           relative_tolerance         = 1e-10;
+      unsigned int     refactorisation_iterations = 0;
+      unsigned int     max_iterations             = 100;
     };
   } // namespace fluid
 } // namespace ifem

@@ -4,7 +4,7 @@
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
@@ -35,11 +35,20 @@ namespace ifem
      * S changes with P (the solid moves), but it needs J^{-1} only on the fluid DoFs that
      * P touches, the band B: the columns J^{-1} e_b, b in B, are computed once (one
      * back-substitution each; new ones as the band grows) and kept while J stays the same.
-     * A step then costs two back-substitutions, the products S = P_B H P_B^T and S C, and
-     * the LU factorisation of the dense I + S C (size: rows of P); new columns are computed
-     * together, as one multi-vector back-substitution. Nothing is iterated, so
-     * the cost does not grow with the solid's stiffness or motion, unlike a factorisation
-     * of J + L reused as a preconditioner.
+     * A step then costs two back-substitutions, the products S = P_B G P_B^T and S C
+     * (G = J^{-1} on the band), and the LU factorisation of the dense I + S C (size: rows
+     * of P); new columns are computed together, as one multi-vector back-substitution.
+     * Nothing is iterated, so the cost does not grow with the solid's stiffness or motion,
+     * unlike a factorisation of J + L reused as a preconditioner.
+     *
+     * The same identity can be written in the space of the band instead, with L = E W E^T
+     * (E the band's unit columns, W = P_B^T C P_B):
+     *
+     *   (I + W G) u = W z_B,  x = z - J^{-1} E u,
+     *
+     * a dense system of size |B|, which depends on the region the solid covers but not on
+     * its refinement or degree. solve() takes the smaller of the two by an estimate of
+     * their flops (CapacitanceSpace::automatic), or the one it is told.
      *
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
      * weight goes to its masters, Dirichlet DoFs drop out), so that x is the solution of
@@ -74,9 +83,29 @@ namespace ifem
       void
       clear();
 
-      /** Solves (J + L) x = r. @p x and @p r are owned fluid vectors. */
+      /**
+       * Solves (J + L) x = r. @p x and @p r are owned fluid vectors. @p space: where the
+       * dense capacitance system is formed.
+       */
       void
-      solve(const AddedOperator &L, VectorType &x, const VectorType &r);
+      solve(const AddedOperator   &L,
+            VectorType            &x,
+            const VectorType      &r,
+            const CapacitanceSpace space = CapacitanceSpace::automatic);
+
+      /** The space the last solve() formed its capacitance system in. */
+      CapacitanceSpace
+      last_solve_space() const
+      {
+        return last_space;
+      }
+
+      /** The size of the last solve()'s dense capacitance matrix. */
+      unsigned int
+      last_system_size() const
+      {
+        return last_size;
+      }
 
       /** The number of columns of J^{-1} computed since the last clear(). */
       unsigned int
@@ -86,6 +115,14 @@ namespace ifem
       }
 
     private:
+      /** b += P^T C y with (I + S C) y = P z (S = P G P^T; C the middle matrix). */
+      void
+      solve_in_point_space(const SparseMatrix<double> &C, const VectorType &z, VectorType &b);
+
+      /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band). */
+      void
+      solve_in_band_space(const SparseMatrix<double> &C, const VectorType &z, VectorType &b);
+
       /** x = J^{-1} b (@p x and @p b: multi-vectors on J's row map). */
       void
       back_substitute(Epetra_MultiVector &x, const Epetra_MultiVector &b);
@@ -100,8 +137,15 @@ namespace ifem
       std::unordered_map<types::global_dof_index, unsigned int> column_of_dof;
       std::vector<types::global_dof_index>                      column_dofs;
       std::vector<Vector<double>>                               columns; ///< J^{-1} e_b
-      /** H(c', c) = (J^{-1})_{dof c, dof c'} on the columns' DoFs (row c' = column c'). */
-      FullMatrix<double> H;
+      /** G(a, c) = (J^{-1})_{dof a, dof c} on the columns' DoFs (column-major storage). */
+      LAPACKFullMatrix<double> G;
+
+      CapacitanceSpace last_space = CapacitanceSpace::solid_points;
+      unsigned int     last_size  = 0;
+      // work matrices, kept between steps: P G^T and S (point space), W (band space), the
+      // capacitance matrix and its LU factors
+      FullMatrix<double>       TT, S;
+      LAPACKFullMatrix<double> W, capacitance;
 
       std::vector<std::vector<std::pair<unsigned int, double>>> rows; ///< P, by column
     };

@@ -130,6 +130,8 @@ namespace ifem
         std::size_t  nonzeros       = 0; ///< of the last factorised matrix J + L
         unsigned int capacitance_solves  = 0; ///< exact solves with J's factorisation
         unsigned int capacitance_columns = 0; ///< columns of J^{-1} they computed
+        unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
+        unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
       };
       const AddedOperatorStatistics &
       added_operator_statistics() const
