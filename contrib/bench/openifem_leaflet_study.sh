@@ -1,8 +1,9 @@
 #!/bin/bash
 # OpenIFEM's leaflet test (prm/openifem_leaflet.prm, semi-implicit coupling): the tip's
 # displacement at t = 1 and the wall time, for the scene as given and refined in time, in
-# the fluid mesh and in the solid mesh (one refinement at a time), so that the change under
-# refinement can be read off. OpenIFEM takes about 380 s for the base case on this machine.
+# the fluid mesh and in the solid mesh and degree (the Q1 leaflet locks: kappa / mu = 246),
+# so that the change under refinement can be read off. OpenIFEM takes about 380 s for the
+# base case on this machine.
 #
 # Usage: IFEM=build/ifem contrib/bench/openifem_leaflet_study.sh [CASES_FILE]
 #
@@ -18,10 +19,16 @@ mkdir -p "$OUT"
 
 default_cases() {
   cat <<'CASES'
-base (dt 5e-3, fluid 0.05/0.025, solid 8 x 32) |
+base (dt 5e-3, fluid 0.05/0.025, solid 8 x 32 Q1) |
 dt 2.5e-3 | --set "Time/Time step=2.5e-3"
-solid 16 x 64 | --set "Solid grid/Initial global refinements=3"
 fluid 0.025/0.0125 | --set "Fluid grid/Initial global refinements=1"
+solid 16 x 64 Q1 | --set "Solid grid/Initial global refinements=3"
+solid 32 x 128 Q1 | --set "Solid grid/Initial global refinements=4"
+solid 8 x 32 Q2 | --set "Solid/Degree=2"
+solid 16 x 64 Q2 | --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=3"
+solid 32 x 128 Q2 | --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=4"
+solid 16 x 64 Q2, dt 2.5e-3 | --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=3" --set "Time/Time step=2.5e-3"
+solid 16 x 64 Q2, fluid 0.025/0.0125 | --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=3" --set "Fluid grid/Initial global refinements=1"
 CASES
 }
 

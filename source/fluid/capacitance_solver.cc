@@ -2,6 +2,7 @@
 
 #include <Amesos.h>
 
+#include <ifem/base/input_error.h>
 #include <ifem/fluid/capacitance_solver.h>
 
 namespace ifem
@@ -37,9 +38,10 @@ namespace ifem
       AssertThrow(factory.Query(package.c_str()),
                   ExcMessage("the direct solver package " + package + " is not available"));
       solver.reset(factory.Create(package.c_str(), *problem));
-      AssertThrow(solver->SymbolicFactorization() == 0 &&
-                    solver->NumericFactorization() == 0,
-                  ExcMessage("the factorisation of the fluid's matrix failed"));
+      if (solver->SymbolicFactorization() != 0 || solver->NumericFactorization() != 0)
+        throw RunAborted("fluid: the " + package +
+                         " factorisation of the fluid's matrix (for the capacitance solve) "
+                         "failed");
     }
 
 
@@ -49,7 +51,9 @@ namespace ifem
     {
       problem->SetLHS(&x);
       problem->SetRHS(const_cast<Epetra_MultiVector *>(&b));
-      AssertThrow(solver->Solve() == 0, ExcMessage("back-substitution failed"));
+      if (solver->Solve() != 0)
+        throw RunAborted("fluid: a back-substitution with the " + package +
+                         " factorisation failed (capacitance solve)");
     }
 
 
@@ -179,6 +183,25 @@ namespace ifem
 
 
     void
+    CapacitanceSolver::factorise_capacitance(const char *space)
+    {
+      try
+        {
+          capacitance.compute_lu_factorization();
+        }
+      catch (const std::exception &)
+        {
+          throw RunAborted(std::string("fluid: the capacitance matrix (in the ") + space +
+                           " space, size " + std::to_string(capacitance.m()) +
+                           ") is singular: the semi-implicit coupling's solid term Phi^T C "
+                           "Phi cannot be solved for (a non-finite or degenerate solid "
+                           "tangent?)");
+        }
+    }
+
+
+
+    void
     CapacitanceSolver::solve_in_point_space(const SparseMatrix<double> &C,
                                             const VectorType           &z,
                                             VectorType                 &b)
@@ -233,7 +256,7 @@ namespace ifem
               for (unsigned int e = c_offsets[k]; e < c_offsets[k + 1]; ++e)
                 capacitance(i, c_columns[e]) += s * c_values[e];
         }
-      capacitance.compute_lu_factorization();
+      factorise_capacitance("solid points'");
 
       // (I + S C) y = P z, b = P^T C y
       Vector<double> y(n);
@@ -290,7 +313,7 @@ namespace ifem
       W.mmult(capacitance, G);
       for (unsigned int a = 0; a < nb; ++a)
         capacitance(a, a) += 1;
-      capacitance.compute_lu_factorization();
+      factorise_capacitance("fluid band's");
       Vector<double> z_band(nb), u(nb);
       for (unsigned int a = 0; a < nb; ++a)
         z_band[a] = z[column_dofs[a]];

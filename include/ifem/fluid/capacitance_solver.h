@@ -68,7 +68,11 @@ namespace ifem
                         TimerOutput                     &timer);
       ~CapacitanceSolver();
 
-      /** Factorises @p J (which must outlive the factorisation); forgets the columns. */
+      /**
+       * Factorises @p J (which must outlive the factorisation); forgets the columns.
+       * Failures of the direct solver or a singular capacitance matrix stop the run
+       * (RunAborted).
+       */
       void
       factorise(const TrilinosWrappers::SparseMatrix &J);
 
@@ -122,6 +126,10 @@ namespace ifem
       /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band). */
       void
       solve_in_band_space(const SparseMatrix<double> &C, const VectorType &z, VectorType &b);
+
+      /** LU of the capacitance matrix; RunAborted if it is singular. */
+      void
+      factorise_capacitance(const char *space);
 
       /** x = J^{-1} b (@p x and @p b: multi-vectors on J's row map). */
       void
