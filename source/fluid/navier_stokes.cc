@@ -207,20 +207,14 @@ namespace ifem
       }
       if (parameters.linear_solver == LinearSolver::fgmres)
         {
-          Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
-          for (unsigned int c = 0; c < dim + 1; ++c)
-            for (unsigned int d = 0; d < dim + 1; ++d)
-              coupling[c][d] = ((c < dim) == (d < dim)) ? DoFTools::always : DoFTools::none;
+          // the velocity and pressure blocks, no coupling between them
           TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
                                                      locally_owned_dofs,
                                                      locally_relevant_dofs,
                                                      mpi_communicator);
-          DoFTools::make_sparsity_pattern(dof_handler,
-                                          coupling,
-                                          sparsity,
-                                          zero_constraints,
-                                          false,
-                                          Utilities::MPI::this_mpi_process(mpi_communicator));
+          make_system_sparsity(sparsity, [](const unsigned int c, const unsigned int d) {
+            return (c < dim) == (d < dim);
+          });
           sparsity.compress();
           preconditioner_matrix.reinit(sparsity);
           pressure_laplace_matrix.reinit(sparsity);
@@ -701,12 +695,14 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::make_system_sparsity(TrilinosWrappers::SparsityPattern &sparsity) const
+    NavierStokes<dim>::make_system_sparsity(
+      TrilinosWrappers::SparsityPattern                              &sparsity,
+      const std::function<bool(const unsigned int, const unsigned int)> &couples) const
     {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
       for (unsigned int c = 0; c < dim + 1; ++c)
         for (unsigned int d = 0; d < dim + 1; ++d)
-          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+          coupling[c][d] = couples(c, d) ? DoFTools::always : DoFTools::none;
       DoFTools::make_sparsity_pattern(dof_handler,
                                       coupling,
                                       sparsity,

@@ -27,6 +27,7 @@
 
 #include <array>
 #include <map>
+#include <functional>
 #include <memory>
 #include <set>
 #include <unordered_set>
@@ -298,9 +299,16 @@ namespace ifem
       void
       apply_added_operator(TrilinosWrappers::MPI::Vector       &dst,
                            const TrilinosWrappers::MPI::Vector &src) const;
-      /** The sparsity of the system matrix (its entries are added, not compressed). */
+      /**
+       * Adds the entries of the cells' couplings between components c and d for which
+       * @p couples(c, d) holds (default: the system matrix, all but pressure-pressure) to
+       * @p sparsity, with the homogeneous constraints condensed (not compressed).
+       */
       void
-      make_system_sparsity(TrilinosWrappers::SparsityPattern &sparsity) const;
+      make_system_sparsity(
+        TrilinosWrappers::SparsityPattern                                &sparsity,
+        const std::function<bool(const unsigned int, const unsigned int)> &couples =
+          [](const unsigned int c, const unsigned int d) { return c != dim || d != dim; }) const;
       /** Assembles J + L (the current system matrix and added operator) and factorises it. */
       void
       factorise_with_added_operator();
