@@ -142,21 +142,42 @@ namespace ifem
       }
 
       TimerOutput::Scope scope(timer, "fluid: capacitance solve");
+      // P on the columns the points reach now (fewer than those computed once the solid
+      // has moved: the band keeps the columns of where it has been), numbered in order
       rows.resize(dof_rows.size());
-      std::size_t n_entries = 0;
-      for (unsigned int i = 0; i < dof_rows.size(); ++i)
-        {
-          rows[i].clear();
-          for (const auto &[dof, w] : dof_rows[i])
-            rows[i].emplace_back(column_of_dof[dof], w);
-          n_entries += rows[i].size();
-        }
+      active_dofs.clear();
+      std::vector<unsigned int> active_columns;
+      std::size_t               n_entries = 0;
+      {
+        std::vector<unsigned int> active_of(columns.size(), numbers::invalid_unsigned_int);
+        for (unsigned int i = 0; i < dof_rows.size(); ++i)
+          {
+            rows[i].clear();
+            for (const auto &[dof, w] : dof_rows[i])
+              {
+                const unsigned int c = column_of_dof[dof];
+                if (active_of[c] == numbers::invalid_unsigned_int)
+                  {
+                    active_of[c] = active_columns.size();
+                    active_columns.push_back(c);
+                    active_dofs.push_back(dof);
+                  }
+                rows[i].emplace_back(active_of[c], w);
+              }
+            n_entries += rows[i].size();
+          }
+      }
+      const unsigned int n_active = active_columns.size();
+      G_active.reinit(n_active, n_active);
+      for (unsigned int b = 0; b < n_active; ++b)
+        for (unsigned int a = 0; a < n_active; ++a)
+          G_active(a, b) = G(active_columns[a], active_columns[b]);
       // Estimated work of the two forms (k: entries per row of P, c: of C): the point
       // space's loops for P G^T, S and S C and its LU, against the band's W, its GEMM W G
       // and its LU; the band's BLAS-3 work counted at a third (measured on the leaflets:
       // the estimate then orders the two as their wall times do)
       const double n          = rows.size();
-      const double nb         = columns.size();
+      const double nb         = n_active;
       const double k          = n_entries / std::max(n, 1.);
       const double c          = C->n_nonzero_elements() / std::max(n, 1.);
       const double point_cost = 2. / 3. * n * n * n + n * k * nb + n * n * (k + c);
@@ -165,7 +186,7 @@ namespace ifem
       if (space == CapacitanceSpace::automatic)
         last_space =
           band_cost < point_cost ? CapacitanceSpace::fluid_band : CapacitanceSpace::solid_points;
-      last_size = last_space == CapacitanceSpace::fluid_band ? columns.size() : rows.size();
+      last_size = last_space == CapacitanceSpace::fluid_band ? n_active : rows.size();
 
       // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system
       back_substitute(x.trilinos_vector(), r.trilinos_vector());
@@ -207,14 +228,14 @@ namespace ifem
                                             VectorType                 &b)
     {
       const unsigned int n  = rows.size();
-      const unsigned int nb = columns.size();
+      const unsigned int nb = active_dofs.size();
 
       // TT = P G^T (n x nb): row k = sum over row k of P of w G(:, c)^T
       TT.reinit(n, nb);
       for (unsigned int k = 0; k < n; ++k)
         for (const auto &[c, w] : rows[k])
           {
-            const double *g = &G(0, c);
+            const double *g = &G_active(0, c);
             double       *t = &TT(k, 0);
             for (unsigned int a = 0; a < nb; ++a)
               t[a] += w * g[a];
@@ -262,13 +283,13 @@ namespace ifem
       Vector<double> y(n);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
-          y[i] += w * z[column_dofs[c]];
+          y[i] += w * z[active_dofs[c]];
       capacitance.solve(y);
       Vector<double> q(n);
       C.vmult(q, y);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
-          b[column_dofs[c]] += w * q[i];
+          b[active_dofs[c]] += w * q[i];
     }
 
 
@@ -279,7 +300,7 @@ namespace ifem
                                            VectorType                 &b)
     {
       const unsigned int n  = rows.size();
-      const unsigned int nb = columns.size();
+      const unsigned int nb = active_dofs.size();
 
       // W = P^T C P (nb x nb), row of C by row: t = (C P)(i, :) on the columns it touches
       W.reinit(nb, nb);
@@ -310,17 +331,17 @@ namespace ifem
         }
       // (I + W G) u = W z_B, b = E u
       capacitance.reinit(nb, nb);
-      W.mmult(capacitance, G);
+      W.mmult(capacitance, G_active);
       for (unsigned int a = 0; a < nb; ++a)
         capacitance(a, a) += 1;
       factorise_capacitance("fluid band's");
       Vector<double> z_band(nb), u(nb);
       for (unsigned int a = 0; a < nb; ++a)
-        z_band[a] = z[column_dofs[a]];
+        z_band[a] = z[active_dofs[a]];
       W.vmult(u, z_band);
       capacitance.solve(u);
       for (unsigned int a = 0; a < nb; ++a)
-        b[column_dofs[a]] = u[a];
+        b[active_dofs[a]] = u[a];
     }
   } // namespace fluid
 } // namespace ifem

@@ -47,7 +47,8 @@ namespace ifem
      *   (I + W G) u = W z_B,  x = z - J^{-1} E u,
      *
      * a dense system of size |B|, which depends on the region the solid covers but not on
-     * its refinement or degree. solve() takes the smaller of the two by an estimate of
+     * its refinement or degree. Both forms use only the columns the points reach in this
+     * solve (the band computed so far also holds those of where the solid has been). solve() takes the smaller of the two by an estimate of
      * their flops (CapacitanceSpace::automatic), or the one it is told.
      *
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
@@ -147,6 +148,9 @@ namespace ifem
       std::vector<Vector<double>>                               columns; ///< J^{-1} e_b
       /** G(a, c) = (J^{-1})_{dof a, dof c} on the columns' DoFs (column-major storage). */
       LAPACKFullMatrix<double> G;
+      /** G on the columns the points reach in this solve, and their DoFs. */
+      LAPACKFullMatrix<double>             G_active;
+      std::vector<types::global_dof_index> active_dofs;
 
       CapacitanceSpace last_space = CapacitanceSpace::solid_points;
       unsigned int     last_size  = 0;
@@ -155,7 +159,8 @@ namespace ifem
       FullMatrix<double>       TT, S;
       LAPACKFullMatrix<double> W, capacitance;
 
-      std::vector<std::vector<std::pair<unsigned int, double>>> rows; ///< P, by column
+      /** P, by active column. */
+      std::vector<std::vector<std::pair<unsigned int, double>>> rows;
     };
   } // namespace fluid
 } // namespace ifem
