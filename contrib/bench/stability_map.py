@@ -33,6 +33,7 @@ import os
 import re
 import subprocess
 import sys
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -235,18 +236,27 @@ def main():
         rows = [r for r in rows if r[0] in (1e4, 1e7) and r[1] in (1.1, 10) and r[2] == 3]
     start = time.time()
     runs = []
+    keys = ["E", "rho_s", "refinement", "scheme", "dt", "dt/predicted", "end_time", "steps",
+            "stable", "reason", "wall_s"]
+    # every run as it finishes (a study stopped half-way keeps what it measured)
+    partial = open(os.path.join(out, "runs_partial.csv"), "w", newline="")
+    partial_writer = csv.DictWriter(partial, fieldnames=keys)
+    partial_writer.writeheader()
+
+    lock = threading.Lock()
 
     def record(r):
-        runs.append(r)
+        with lock:
+            runs.append(r)
+            partial_writer.writerow(r)
+            partial.flush()
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=int(opts["jobs"])) as pool:
         futures = [pool.submit(study_row, ifem, out, E, ratio, l, schemes, record)
                    for (E, ratio, l) in rows]
         results = [f.result() for f in futures]
     wall = time.time() - start
-
-    keys = ["E", "rho_s", "refinement", "scheme", "dt", "dt/predicted", "end_time", "steps",
-            "stable", "reason", "wall_s"]
+    partial.close()
     runs.sort(key=lambda r: (r["refinement"], r["E"], r["rho_s"], r["scheme"], r["dt"]))
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
