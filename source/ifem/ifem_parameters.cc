@@ -24,11 +24,10 @@ namespace ifem
         "capacitance",
         Patterns::Selection("capacitance|gmres"),
         "How the fluid's system with the semi-implicit coupling's term Phi^T C Phi is solved. "
-        "capacitance: exactly, with the fluid's own factorisation, through the dense "
-        "capacitance matrix I + S C of the solid's points (S = Phi J^{-1} Phi^T; the columns of "
-        "J^{-1} on the fluid nodes the kernels reach are computed once): two "
-        "back-substitutions and a dense LU of size dim x solid nodes per step, whatever the "
-        "stiffness; for steps whose fluid matrix is new (the first two of BDF2) GMRES is "
+        "capacitance: exactly, with the fluid's own factorisation, through a dense "
+        "capacitance matrix (see 'Capacitance space'; the columns of J^{-1} on the fluid "
+        "nodes the kernels reach are computed once): two back-substitutions and one dense "
+        "LU per step, whatever the stiffness; for steps whose fluid matrix is new (the first two of BDF2) GMRES is "
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
         "'Refactorisation iterations' says (cheap only while the solid hardly moves).");
       prm.declare_entry(
