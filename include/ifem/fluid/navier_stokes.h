@@ -26,8 +26,8 @@
 #include <ifem/fluid/fluid_parameters.h>
 
 #include <array>
-#include <map>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <unordered_set>
