@@ -219,3 +219,12 @@ ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_points_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)
+
+# Stability on stiff and extreme cases (issue 7): the study's cavity scene at its default
+# step, and the explicit excess-inertia instability above the density threshold stopping
+# cleanly. The stopped run's figures (velocity, J) come from an instability that grows by
+# a factor ~ 4 per step (alternating in sign) for 13 steps: round-off of ~ 1e-12 in the
+# first fluid solves (it depends on the BLAS) is amplified ~ 7e7 times, so they are
+# compared to 1e-4; the step, the cell and the exit status are asserted exactly.
+ifem_add_prm_test(NAME stability_cavity_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME stability_cavity_heavy_stops EXIT 2 ABS 1e-10 REL 1e-4)
