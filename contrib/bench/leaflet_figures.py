@@ -4,8 +4,9 @@ solid_quantities.csv of leaflet runs (the tracked point 0 is the tip), and for e
 amplitudes over its second half (the second of two periods): max |u| - the displacement's
 magnitude -, and max |v|, printed as a table (for the trends against Re and St).
 
-Usage: leaflet_figures.py [--title=TEXT] OUT.png LABEL=CSV [LABEL=CSV ...]
-       (matplotlib; /usr/bin/python3)
+Usage: leaflet_figures.py [--title=TEXT] OUT.png LABEL=CSV[@TAU] [LABEL=CSV[@TAU] ...]
+       (matplotlib; /usr/bin/python3). With @TAU (the run's period) given for every run,
+       time is plotted as t / tau, so that scenes of different periods overlay.
 """
 import csv
 import sys
@@ -25,8 +26,14 @@ def main():
         sys.exit(__doc__)
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     print("%-24s %12s %12s %12s %12s" % ("run", "t_end", "max |u|", "max |v|", "u_x range"))
+    periods = [a.rsplit("@", 1)[1] if "@" in a.rsplit("=", 1)[1] else None for a in args[1:]]
+    scaled = all(p is not None for p in periods)
     for arg in args[1:]:
         label, path = arg.rsplit("=", 1)
+        tau = 1.0
+        if "@" in path:
+            path, period = path.rsplit("@", 1)
+            tau = float(period) if scaled else 1.0
         with open(path) as f:
             reader = csv.reader(f)
             header = next(reader)
@@ -49,11 +56,11 @@ def main():
             max((vx[i] ** 2 + vy[i] ** 2) ** 0.5 for i in half),
             max(ux[i] for i in half) - min(ux[i] for i in half)))
         for ax, (name, values) in zip(axes.flat, series.items()):
-            ax.plot(t, values, label=label)
+            ax.plot([ti / tau for ti in t], values, label=label)
             ax.set_ylabel(name)
             ax.grid(alpha=0.3)
     for ax in axes[1]:
-        ax.set_xlabel("t [s]")
+        ax.set_xlabel("t / tau" if scaled else "t [s]")
     axes[0][0].legend(fontsize=8)
     fig.suptitle(title)
     fig.tight_layout()
