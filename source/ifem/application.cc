@@ -264,6 +264,7 @@ namespace ifem
       }
     catch (const InputError &e)
       {
+        std::cout << std::flush; // the report so far first: stderr is not buffered
         if (is_root)
           std::cerr << "ifem: error in " << (scene_file.empty() ? "input" : scene_file) << ": "
                     << e.what() << std::endl;
@@ -271,6 +272,7 @@ namespace ifem
       }
     catch (const RunAborted &e)
       {
+        std::cout << std::flush;
         if (is_root)
           std::cerr << "ifem: run stopped: " << e.what() << std::endl;
         return 2;
