@@ -42,7 +42,9 @@ SCENE = os.path.join(ROOT, "prm", "stability_cavity.prm")
 
 MODULI = [1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9]
 RATIOS = [1.001, 1.1, 3, 10, 100]
-REFINEMENTS = [2, 3, 4]  # fluid/solid node spacing about 1.1, 2.2, 4.5
+REFINEMENTS = [2, 3, 4]  # fluid/solid node spacing about 1.1, 2.2, 4.5 (fluid 16 x 16)
+FLUIDS = [8, 16, 32]  # fluid cells per side
+FLUID_TIME_SCHEME = ["backward euler"]  # set from --fluid-time-scheme
 SEMI_FACTORS = [10, 100, 1000, 10000]
 MAX_SPEED = 2.0
 MAX_AREA_CHANGE = 1e-2
@@ -53,24 +55,28 @@ MIN_STEPS = 40
 def options():
     opts = {"ifem": os.path.join(ROOT, "build", "ifem"), "out": "output/stability_map",
             "jobs": "2", "quick": False, "moduli": None, "ratios": None,
-            "refinements": None, "schemes": "explicit,semi-implicit"}
+            "refinements": None, "fluids": None, "schemes": "explicit,semi-implicit",
+            "fluid_time_scheme": "backward euler", "rows": None}
     for a in sys.argv[1:]:
         if a in ("-h", "--help"):
             sys.exit(__doc__)
         if a == "--quick":
             opts["quick"] = True
             continue
-        m = re.match(r"--(\w+)=(.*)", a)
-        if not m or m.group(1) not in opts:
+        m = re.match(r"--([\w-]+)=(.*)", a)
+        name = m.group(1).replace("-", "_") if m else None
+        if name not in opts:
             sys.exit("unknown option " + a + "\n" + __doc__)
-        opts[m.group(1)] = m.group(2)
+        opts[name] = m.group(2)
     return opts
 
 
-def run(ifem, directory, E, rho_s, refinement, scheme, dt, end_time):
+def run(ifem, directory, E, rho_s, refinement, fluid, scheme, dt, end_time):
     """One run; returns (stable, reason, steps, wall, predicted bound)."""
     os.makedirs(directory, exist_ok=True)
     args = [ifem, SCENE,
+            "--set", "Fluid grid/Arguments=%d, %d : 0, 0 : 1, 1 : true" % (fluid, fluid),
+            "--set", "Fluid/Time scheme=" + FLUID_TIME_SCHEME[0],
             "--set", "Solid material/Young's modulus=%g" % E,
             "--set", "Solid material/Density=%g" % rho_s,
             "--set", "Solid grid/Initial global refinements=%d" % refinement,
@@ -79,13 +85,16 @@ def run(ifem, directory, E, rho_s, refinement, scheme, dt, end_time):
             "--set", "Time/End time=%.6g" % end_time,
             "--set", "Output/Interval=0",
             "--set", "Output/Progress interval=1000000",
-            "--set", "Output/Directory=" + directory]
+            "--set", "Output/Directory=" + directory,
+            # the study runs where the start-up estimate would refuse to
+            "--set", "IFEM/Allow unstable time step=true"]
     start = time.time()
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - start
     with open(os.path.join(directory, "log.txt"), "w") as f:
         f.write(p.stdout)
-    m = re.search(r"sqrt\(rho_s/M\) = ([0-9.eE+-]+)", p.stdout)
+    m = (re.search(r"explicit-coupling bound: dt < ([0-9.eE+-]+)", p.stdout) or
+         re.search(r"sqrt\(rho_s/M\) = ([0-9.eE+-]+)", p.stdout))
     predicted = float(m.group(1)) if m else float("nan")
     if p.returncode == 1:
         raise RuntimeError("input error in " + directory + ":\n" + p.stdout[-2000:])
@@ -118,22 +127,26 @@ def run(ifem, directory, E, rho_s, refinement, scheme, dt, end_time):
     return (reason == "", reason, steps, wall, predicted)
 
 
-def predicted_bound(ifem, out, E, rho_s, refinement):
+def predicted_bound(ifem, out, E, rho_s, refinement, fluid):
     """The start-up report's bound for the row (a run of one tiny step)."""
-    d = os.path.join(out, "predict_E%g_r%g_l%d" % (E, rho_s, refinement))
-    return run(ifem, d, E, rho_s, refinement, "explicit", 1e-12, 1e-12)[4]
+    d = os.path.join(out, "predict_E%g_r%g_l%d_f%d" % (E, rho_s, refinement, fluid))
+    return run(ifem, d, E, rho_s, refinement, fluid, "explicit", 1e-12, 1e-12)[4]
 
 
-def study_row(ifem, out, E, rho_s, refinement, schemes, record):
-    pred = predicted_bound(ifem, out, E, rho_s, refinement)
+def study_row(ifem, out, E, rho_s, refinement, fluid, schemes, record):
+    pred = predicted_bound(ifem, out, E, rho_s, refinement, fluid)
     end_time = STEPS_PER_BOUND * pred
-    result = {"E": E, "rho_s": rho_s, "refinement": refinement, "predicted": pred}
+    result = {"E": E, "rho_s": rho_s, "refinement": refinement, "fluid": fluid,
+              "predicted": pred}
 
     def probe(scheme, dt):
-        d = os.path.join(out, "E%g_r%g_l%d_%s_dt%.4g" % (E, rho_s, refinement, scheme, dt))
+        d = os.path.join(out, "E%g_r%g_l%d_f%d_%s_dt%.4g" % (E, rho_s, refinement, fluid,
+                                                             scheme, dt))
         t_end = max(end_time, MIN_STEPS * dt)
-        stable, reason, steps, wall, _ = run(ifem, d, E, rho_s, refinement, scheme, dt, t_end)
-        record({"E": E, "rho_s": rho_s, "refinement": refinement, "scheme": scheme,
+        stable, reason, steps, wall, _ = run(ifem, d, E, rho_s, refinement, fluid, scheme,
+                                             dt, t_end)
+        record({"E": E, "rho_s": rho_s, "refinement": refinement, "fluid": fluid,
+                "fluid_scheme": FLUID_TIME_SCHEME[0], "scheme": scheme,
                 "dt": dt, "dt/predicted": dt / pred, "end_time": t_end, "steps": steps,
                 "stable": int(stable), "reason": reason, "wall_s": "%.2f" % wall})
         return stable
@@ -219,24 +232,30 @@ def main():
     moduli = [float(v) for v in opts["moduli"].split(",")] if opts["moduli"] else MODULI
     ratios = [float(v) for v in opts["ratios"].split(",")] if opts["ratios"] else RATIOS
     schemes = opts["schemes"].split(",")
-    if opts["refinements"]:
-        refinements = [int(v) for v in opts["refinements"].split(",")]
+    FLUID_TIME_SCHEME[0] = opts["fluid_time_scheme"]
+    if opts["rows"]:
+        # E:rho_s/rho:solid refinement:fluid cells per side, separated by ';'
+        rows = [(float(e), float(r), int(l), int(n))
+                for e, r, l, n in (row.split(":") for row in opts["rows"].split(";"))]
     else:
-        refinements = REFINEMENTS
-    rows = []
-    for l in refinements:
-        for E in moduli:
-            for ratio in ratios:
-                # the refinement varies only around the middle of the grid unless asked for
-                if (not opts["refinements"] and l != 3 and
-                        (E not in (1e5, 1e7) or ratio not in (1.1, 10))):
-                    continue
-                rows.append((E, ratio, l))
+        refinements = ([int(v) for v in opts["refinements"].split(",")]
+                       if opts["refinements"] else REFINEMENTS)
+        fluids = [int(v) for v in opts["fluids"].split(",")] if opts["fluids"] else FLUIDS
+        rows = []
+        for n in fluids:
+            for l in refinements:
+                for E in moduli:
+                    for ratio in ratios:
+                        # the spacings vary only around the middle of the grid unless asked for
+                        if ((l, n) != (3, 16) and not (opts["refinements"] or opts["fluids"])
+                                and (E not in (1e5, 1e7) or ratio != 1.1)):
+                            continue
+                        rows.append((E, ratio, l, n))
     if opts["quick"]:
-        rows = [r for r in rows if r[0] in (1e4, 1e7) and r[1] in (1.1, 10) and r[2] == 3]
+        rows = [r for r in rows if r[0] in (1e4, 1e7) and r[1] in (1.1, 10) and r[2:] == (3, 16)]
     start = time.time()
     runs = []
-    keys = ["E", "rho_s", "refinement", "scheme", "dt", "dt/predicted", "end_time", "steps",
+    keys = ["E", "rho_s", "refinement", "fluid", "fluid_scheme", "scheme", "dt", "dt/predicted", "end_time", "steps",
             "stable", "reason", "wall_s"]
     # every run as it finishes (a study stopped half-way keeps what it measured)
     partial = open(os.path.join(out, "runs_partial.csv"), "w", newline="")
@@ -252,12 +271,12 @@ def main():
             partial.flush()
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=int(opts["jobs"])) as pool:
-        futures = [pool.submit(study_row, ifem, out, E, ratio, l, schemes, record)
-                   for (E, ratio, l) in rows]
+        futures = [pool.submit(study_row, ifem, out, E, ratio, l, n, schemes, record)
+                   for (E, ratio, l, n) in rows]
         results = [f.result() for f in futures]
     wall = time.time() - start
     partial.close()
-    runs.sort(key=lambda r: (r["refinement"], r["E"], r["rho_s"], r["scheme"], r["dt"]))
+    runs.sort(key=lambda r: (r["fluid"], r["refinement"], r["E"], r["rho_s"], r["scheme"], r["dt"]))
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
@@ -267,21 +286,22 @@ def main():
     def fmt(v):
         return "-" if v is None else "%.3g" % v
 
-    lines = ["| E | rho_s/rho | solid refinement | predicted | explicit: stable dt | "
+    lines = ["| E | rho_s/rho | solid refinement | fluid cells | predicted | explicit: stable dt | "
              "explicit: unstable dt | measured / predicted | semi-implicit: stable up to | "
              "semi-implicit: unstable at |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|"]
     with open(os.path.join(out, "bounds.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["E", "rho_s", "refinement", "predicted", "stable_dt", "unstable_dt",
+        w.writerow(["E", "rho_s", "refinement", "fluid", "predicted", "stable_dt", "unstable_dt",
                     "measured_over_predicted", "semi_stable_up_to", "semi_first_unstable"])
-        for r in sorted(results, key=lambda r: (r["refinement"], r["E"], r["rho_s"])):
+        for r in sorted(results, key=lambda r: (r["fluid"], r["refinement"], r["E"],
+                                                r["rho_s"])):
             lo, hi = r.get("stable_dt"), r.get("unstable_dt")
             ratio = math.sqrt(lo * hi) / r["predicted"] if lo and hi else None
-            w.writerow([r["E"], r["rho_s"], r["refinement"], r["predicted"], lo, hi, ratio,
+            w.writerow([r["E"], r["rho_s"], r["refinement"], r["fluid"], r["predicted"], lo, hi, ratio,
                         r.get("semi_stable_up_to"), r.get("semi_first_unstable")])
-            lines.append("| %g | %g | %d | %s | %s | %s | %s | %s | %s |" % (
-                r["E"], r["rho_s"], r["refinement"], fmt(r["predicted"]), fmt(lo), fmt(hi),
+            lines.append("| %g | %g | %d | %d | %s | %s | %s | %s | %s | %s |" % (
+                r["E"], r["rho_s"], r["refinement"], r["fluid"], fmt(r["predicted"]), fmt(lo), fmt(hi),
                 fmt(ratio), fmt(r.get("semi_stable_up_to")), fmt(r.get("semi_first_unstable"))))
     with open(os.path.join(out, "bounds.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -89,12 +89,45 @@ namespace ifem
                         "zeta of the tether springs (1: critically damped).");
       prm.declare_entry(
         "Time step bound constant",
-        "0.5",
+        "1.6",
         Patterns::Double(0),
-        "C of the estimate dt < C h_s sqrt(rho_s / M) of the explicit coupling's stability "
-        "bound (Remark v; h_s the smallest solid node spacing, M the solid's p-wave "
-        "modulus). The start-up report prints the bound and warns when the time step "
-        "exceeds it.");
+        "C of the explicit coupling's elastic time-step bound dt < C (a/2)^2 h_f "
+        "sqrt(rho / M): h_f the smallest fluid velocity-node spacing, a the kernel's support "
+        "half-width in those spacings (the RKPM dilation), rho the fluid's density, M the "
+        "solid's p-wave modulus. Calibrated with backward Euler in the fluid on the "
+        "stability map of doc/stability.md (measured / predicted 1.0 ... 1.4).");
+      prm.declare_entry(
+        "Backward Euler excess density limit",
+        "1.45",
+        Patterns::Double(0),
+        "The explicit coupling is unstable at every time step when the solid's spread "
+        "excess mass per unit volume, rho_e = sum_I phi_J(x_I) (1 - rho/rho_s) m_I / V_J, "
+        "exceeds this many times rho at a fluid node (about rho_s - rho inside a solid "
+        "thicker than the kernel, less in a thinner one): the limit with backward Euler in "
+        "the fluid (doc/stability.md: the disk is stable at 1.31, unstable at 1.63).");
+      prm.declare_entry("BDF2 excess density limit",
+                        "2.75",
+                        Patterns::Double(0),
+                        "The same with BDF2 in the fluid (doc/stability.md: the disk is "
+                        "stable at 2.61, unstable at 2.93).");
+      prm.declare_entry(
+        "Time step choice",
+        "given",
+        Patterns::Selection("given|from bound"),
+        "given: Time/Time step. from bound (explicit coupling only): the time step is the "
+        "safety factor times the estimated bound, and Time/Time step is not used.");
+      prm.declare_entry("Time step safety factor",
+                        "0.5",
+                        Patterns::Double(0, 1),
+                        "The fraction of the estimated bound that 'Time step choice = from "
+                        "bound' takes.");
+      prm.declare_entry(
+        "Allow unstable time step",
+        "false",
+        Patterns::Bool(),
+        "false: with the explicit coupling, a time step above the estimated bound or an "
+        "excess density above its limit is an input error. true: the start-up report only "
+        "warns, and the run goes on (for studies of the instability).");
       prm.declare_entry("Check power identity",
                         "false",
                         Patterns::Bool(),
@@ -131,6 +164,12 @@ namespace ifem
       tether_frequency                = prm.get_double("Tether frequency");
       tether_damping_ratio            = prm.get_double("Tether damping ratio");
       time_step_bound_constant        = prm.get_double("Time step bound constant");
+      excess_density_limit_backward_euler =
+        prm.get_double("Backward Euler excess density limit");
+      excess_density_limit_bdf2 = prm.get_double("BDF2 excess density limit");
+      time_step_from_bound      = prm.get("Time step choice") == "from bound";
+      time_step_safety_factor   = prm.get_double("Time step safety factor");
+      allow_unstable_time_step  = prm.get_bool("Allow unstable time step");
       check_power_identity            = prm.get_bool("Check power identity");
     }
     prm.leave_subsection();

@@ -6,6 +6,7 @@
 #include <ifem/base/input_error.h>
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
+#include <ifem/ifem/explicit_coupling_bound.h>
 #include <ifem/ifem/fluid_setup.h>
 #include <ifem/ifem/ifem_scene.h>
 #include <ifem/ifem/ifem_solver.h>
@@ -86,10 +87,29 @@ namespace ifem
       return {Utilities::MPI::min(lo, comm), Utilities::MPI::max(hi, comm)};
     }
 
+    /** The kernel's support per direction, in fluid node spacings (max over the cells). */
+    template <int dim>
+    double
+    kernel_support(const parallel::distributed::Triangulation<dim> &triangulation,
+                   const unsigned int                               k_f,
+                   const coupling::CouplingOperator<dim>           &coupling)
+    {
+      double support = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const auto reach = coupling.get_nodes().reach(cell->active_cell_index());
+            const auto box   = cell->bounding_box();
+            for (unsigned int d = 0; d < dim; ++d)
+              support = std::max(support, 2 * reach[d] / (box.side_length(d) / k_f));
+          }
+      return Utilities::MPI::max(support, triangulation.get_communicator());
+    }
+
     /**
      * The start-up lines of the coupling: the kernel and its support in fluid node
      * spacings, the node spacings of fluid and solid and their ratio (Remark iv), and the
-     * estimated bound of the explicit coupling's time step (Remark v) against @p dt.
+     * estimated bounds of the explicit coupling (doc/stability.md) against @p dt.
      */
     template <int dim>
     void
@@ -100,24 +120,17 @@ namespace ifem
                     const unsigned int                               k_s,
                     const coupling::CouplingOperator<dim>           &coupling,
                     const bool                                       fe_kernel,
+                    const double                                     support,
                     const typename IFEMSolver<dim>::Physics         &physics,
                     const IFEMParameters                            &parameters,
-                    const double                                     dt)
+                    const ExplicitCouplingBound                     &bound,
+                    const bool                                       bdf2,
+                    const double                                     dt,
+                    const double                                     duration)
     {
       const MPI_Comm comm = triangulation.get_communicator();
       const auto     h_f  = node_spacing_range<dim>(triangulation, k_f, comm);
       const auto     h_s  = node_spacing_range<dim>(solid.get_triangulation(), k_s, comm);
-
-      double support = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const auto reach = coupling.get_nodes().reach(cell->active_cell_index());
-            const auto box   = cell->bounding_box();
-            for (unsigned int d = 0; d < dim; ++d)
-              support = std::max(support, 2 * reach[d] / (box.side_length(d) / k_f));
-          }
-      support = Utilities::MPI::max(support, comm);
       const std::size_t n_weights = coupling.n_nonzeros();
 
       std::ostringstream out;
@@ -132,22 +145,18 @@ namespace ifem
           << "; fluid/solid = " << std::setprecision(3) << h_f.first / h_s.first
           << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
 
-      const double M        = solid.get_material().p_wave_modulus();
-      const double dt_solid = parameters.time_step_bound_constant * h_s.first *
-                              std::sqrt(solid.density() / M);
-      double       dt_bound = dt_solid;
-      out << "  explicit-coupling bound (Remark v): dt < " << std::setprecision(3)
-          << parameters.time_step_bound_constant << " h_s sqrt(rho_s/M) = " << dt_solid;
+      out << "  explicit-coupling bound: dt < " << std::setprecision(3) << bound.time_step()
+          << " (elastic: " << parameters.time_step_bound_constant << " (a/2)^2 h_f sqrt(rho/M) = "
+          << bound.elastic << ", a = " << bound.half_width << ", h_f = " << bound.fluid_spacing;
       if (!physics.tethered_nodes.empty())
-        {
-          const double omega = parameters.tether_frequency;
-          const double zeta  = parameters.tether_damping_ratio;
-          const double dt_tether = 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
-          out << "; " << physics.tethered_nodes.size() << " tethered nodes, omega = " << omega
-              << ", zeta = " << zeta << ": dt < " << dt_tether;
-          dt_bound = std::min(dt_bound, dt_tether);
-        }
-      out << "; dt = " << dt << "\n";
+        out << "; " << physics.tethered_nodes.size()
+            << " tethered nodes, omega = " << parameters.tether_frequency
+            << ", zeta = " << parameters.tether_damping_ratio << ": " << bound.tether;
+      out << "); dt = " << dt << (parameters.time_step_from_bound ? " (from the bound)" : "")
+          << "\n";
+      out << "  explicit-coupling excess density: max rho_e / rho = " << std::setprecision(3)
+          << bound.excess_density_ratio << ", limit " << bound.excess_density_limit
+          << (bdf2 ? " (bdf2)" : " (backward Euler)") << "\n";
       const bool semi_implicit = parameters.scheme == IFEMParameters::Scheme::semi_implicit;
       if (semi_implicit)
         {
@@ -166,10 +175,26 @@ namespace ifem
           out << "): the bounds above are the explicit coupling's\n";
         }
       else
-        out << "  coupling scheme: explicit\n";
-      if (dt > dt_bound && !semi_implicit)
-        out << "  WARNING: the time step is " << std::setprecision(3) << dt / dt_bound
-            << " times the estimated bound: the explicit coupling may be unstable\n";
+        {
+          out << "  coupling scheme: explicit\n";
+          if (dt > bound.time_step())
+            out << "  WARNING: the time step is " << std::setprecision(3)
+                << dt / bound.time_step()
+                << " times the estimated bound: the explicit coupling may be unstable\n";
+          if (!bound.excess_density_stable())
+            out << "  WARNING: the excess density is above its limit: the explicit coupling "
+                   "is unstable at every time step\n";
+          if (bdf2)
+            {
+              // |z| = 1 + 0.75 (omega dt)^2 per step for an undamped mode, omega = 2 / bound
+              const double growth = 0.75 * 4 * dt / (bound.elastic * bound.elastic);
+              out << "  note: with bdf2 in the fluid the explicit coupling lets undamped "
+                     "elastic modes grow at up to "
+                  << std::setprecision(3) << growth << " per unit time (" << growth * duration
+                  << " e-folds over the run) unless the fluid's viscosity damps them; "
+                     "backward Euler has no such growth (doc/stability.md)\n";
+            }
+        }
       if (!physics.gravity.empty())
         {
           out << "  gravity on the solid's excess mass (1 - rho/rho_s) m: (";
@@ -239,18 +264,66 @@ namespace ifem
     IFEMSolver<dim> solver(fluid, solid, coupling, ifem_parameters, physics, timer);
     solver.initialise();
 
+    const unsigned int k_f     = fluid_parameters.velocity_degree;
+    const bool         fe_kernel = coupling_parameters.kernel == "fe";
+    const double       support = kernel_support(triangulation, k_f, coupling);
+    const bool         bdf2    = fluid_parameters.time_scheme == fluid::TimeScheme::bdf2;
+    const bool explicit_coupling = ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force;
+    ExplicitCouplingBound bound = estimate_explicit_coupling_bound(
+      fluid,
+      k_f,
+      fluid_parameters.density,
+      solid,
+      solver.lumped_mass(),
+      coupling,
+      fe_kernel ? 0.5 * (k_f + 1) : 0.5 * support,
+      ifem_parameters.time_step_bound_constant,
+      bdf2 ? ifem_parameters.excess_density_limit_bdf2 :
+             ifem_parameters.excess_density_limit_backward_euler);
+    if (!physics.tethered_nodes.empty())
+      {
+        const double omega = ifem_parameters.tether_frequency;
+        const double zeta  = ifem_parameters.tether_damping_ratio;
+        bound.tether       = 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
+      }
+    IFEM_CHECK_INPUT(!ifem_parameters.time_step_from_bound || explicit_coupling,
+                     "IFEM/Time step choice: 'from bound' is for the explicit coupling; the "
+                     "semi-implicit coupling has no such bound (set Time/Time step)");
+    const double dt = ifem_parameters.time_step_from_bound ?
+                        ifem_parameters.time_step_safety_factor * bound.time_step() :
+                        scene.time_step;
     report_coupling(pcout,
                     triangulation,
-                    fluid_parameters.velocity_degree,
+                    k_f,
                     solid,
                     solid_parameters.degree,
                     coupling,
-                    coupling_parameters.kernel == "fe",
+                    fe_kernel,
+                    support,
                     physics,
                     ifem_parameters,
-                    scene.time_step);
-    const unsigned int k_f = fluid_parameters.velocity_degree;
-    const double       dt  = scene.time_step;
+                    bound,
+                    bdf2,
+                    dt,
+                    scene.end_time - scene.start_time);
+    if (explicit_coupling && !ifem_parameters.allow_unstable_time_step)
+      {
+        std::ostringstream density, step;
+        density << "Solid material/Density: the solid's spread excess density is "
+                << std::setprecision(3) << bound.excess_density_ratio
+                << " times the fluid's, above the explicit coupling's limit "
+                << bound.excess_density_limit
+                << " (IFEM/*excess density limit): the explicit coupling is unstable at "
+                   "every time step (doc/stability.md). Use IFEM/Coupling scheme = "
+                   "semi-implicit, or IFEM/Allow unstable time step = true to run anyway";
+        IFEM_CHECK_INPUT(bound.excess_density_stable(), density.str());
+        step << "Time/Time step: dt = " << std::setprecision(3) << dt
+             << " is above the explicit coupling's estimated bound " << bound.time_step()
+             << " (the start-up report's line; doc/stability.md). Use a smaller step, "
+                "IFEM/Time step choice = from bound, IFEM/Coupling scheme = semi-implicit, "
+                "or IFEM/Allow unstable time step = true to run anyway";
+        IFEM_CHECK_INPUT(dt <= bound.time_step(), step.str());
+      }
 
     const SolidQuantities<dim> quantities(solid,
                                           solver.lumped_mass(),

@@ -36,8 +36,16 @@ namespace ifem
     double tether_frequency = 0;
     /** c_I = 2 zeta omega m_I. */
     double tether_damping_ratio = 1;
-    /** C of the explicit-coupling bound dt < C h_s sqrt(rho_s / M) (Remark v). */
-    double time_step_bound_constant = 0.5;
+    /** C of the explicit coupling's bound dt < C (a/2)^2 h_f sqrt(rho / M). */
+    double time_step_bound_constant = 1.6;
+    /** The explicit coupling's limit of the spread excess density / rho, per fluid scheme. */
+    double excess_density_limit_backward_euler = 1.45;
+    double excess_density_limit_bdf2           = 2.75;
+    /** Take dt = safety factor * bound instead of Time/Time step. */
+    bool   time_step_from_bound    = false;
+    double time_step_safety_factor = 0.5;
+    /** Run the explicit coupling above its bounds, with a warning instead of an error. */
+    bool allow_unstable_time_step = false;
     /** Compute sum_I F_I . v_I and b . v every step (the power identity). */
     bool check_power_identity = false;
   };
