@@ -4,26 +4,36 @@ prm/stability_cavity.prm (a disk in a lid-driven cavity) over the solid's Young'
 its density ratio rho_s / rho, the time step and the solid's refinement (the fluid/solid node
 spacing ratio), for the explicit and the semi-implicit coupling.
 
-Each row (E, rho_s, solid refinement) runs for a fixed simulated time, T = 2000 times the
-explicit bound the start-up report predicts for that row (2000 elastic cell-crossing times:
-an instability that grows by 10 % per step shows within a few hundred steps), and at least
-40 steps. A run is stable when the program exits normally (no element
-inverted, no point left the fluid, no NaN: those stop the run with exit status 2), every
-tracked point's speed stays below 2 (the lid's speed is 1: the flow never reaches 2) and the
-disk's area changes by less than 1 %.
+Each row (E, rho_s, solid refinement, fluid cells per side) runs for a fixed simulated time,
+T = 2000 times the explicit bound the start-up report predicts for that row, and at least
+40 steps. A run is stable when the program exits normally (no element inverted, no point
+left the fluid, no NaN: those stop the run with exit status 2), every tracked point's speed
+stays below 2 (the lid's speed is 1: the flow never reaches 2) and the disk's area changes
+by less than 1 %. The runs set IFEM/Allow unstable time step, since they probe where the
+start-up guard would refuse.
+
+The fluid's time scheme is backward Euler unless --fluid-time-scheme=bdf2: with BDF2 the
+explicit coupling lets undamped elastic modes grow slowly at every dt (doc/stability.md),
+so what such a study measures depends on T.
 
 Explicit coupling: the time step is doubled (or halved) from the predicted bound until the
 outcome changes, and the bracket is then halved twice in log scale, so the measured bound
 lies between the largest stable and the smallest unstable dt, a factor 2^(1/4) apart.
 Semi-implicit coupling: the time steps 10, 100, 1000 and 10000 times the predicted explicit
-bound, up to dt = 1e-2 (where the flow's own CFL number reaches 0.3).
+bound, the first one above dt = 1e-2 replaced by 1e-2 (where the flow's own CFL number reaches
+0.3) and the ladder ending there.
 
 Writes OUT/runs.csv (every run), OUT/bounds.csv and OUT/bounds.md (measured against
 predicted per row), OUT/stability_map.png; prints the table and the wall time.
 
 Usage: stability_map.py [--ifem=build/ifem] [--out=output/stability_map] [--jobs=2]
                         [--quick] [--moduli=1e3,1e5,...] [--ratios=1.001,1.1,...]
-                        [--refinements=3] [--schemes=explicit,semi-implicit]
+                        [--refinements=2,3,4] [--fluids=8,16,32]
+                        [--rows=E:ratio:refinement:fluid;...] [--schemes=explicit,semi-implicit]
+                        [--fluid-time-scheme=backward euler|bdf2]
+                        [--extra="Coupling/Dilation=3;..."]  (entries set in every run)
+                        [--ladder=1,0.5,...]  (explicit: these multiples of the prediction
+                                               instead of the bracketing)
        (/usr/bin/python3, matplotlib)
 """
 import concurrent.futures
@@ -45,6 +55,8 @@ RATIOS = [1.001, 1.1, 3, 10, 100]
 REFINEMENTS = [2, 3, 4]  # fluid/solid node spacing about 1.1, 2.2, 4.5 (fluid 16 x 16)
 FLUIDS = [8, 16, 32]  # fluid cells per side
 FLUID_TIME_SCHEME = ["backward euler"]  # set from --fluid-time-scheme
+EXTRA = []  # more entries for every run, from --extra
+LADDER = []  # explicit time steps as multiples of the prediction, from --ladder
 SEMI_FACTORS = [10, 100, 1000, 10000]
 MAX_SPEED = 2.0
 MAX_AREA_CHANGE = 1e-2
@@ -56,7 +68,8 @@ def options():
     opts = {"ifem": os.path.join(ROOT, "build", "ifem"), "out": "output/stability_map",
             "jobs": "2", "quick": False, "moduli": None, "ratios": None,
             "refinements": None, "fluids": None, "schemes": "explicit,semi-implicit",
-            "fluid_time_scheme": "backward euler", "rows": None}
+            "fluid_time_scheme": "backward euler", "rows": None, "extra": None,
+            "ladder": None}
     for a in sys.argv[1:]:
         if a in ("-h", "--help"):
             sys.exit(__doc__)
@@ -88,6 +101,8 @@ def run(ifem, directory, E, rho_s, refinement, fluid, scheme, dt, end_time):
             "--set", "Output/Directory=" + directory,
             # the study runs where the start-up estimate would refuse to
             "--set", "IFEM/Allow unstable time step=true"]
+    for entry in EXTRA:
+        args += ["--set", entry]
     start = time.time()
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - start
@@ -96,6 +111,8 @@ def run(ifem, directory, E, rho_s, refinement, fluid, scheme, dt, end_time):
     m = (re.search(r"explicit-coupling bound: dt < ([0-9.eE+-]+)", p.stdout) or
          re.search(r"sqrt\(rho_s/M\) = ([0-9.eE+-]+)", p.stdout))
     predicted = float(m.group(1)) if m else float("nan")
+    m = re.search(r"max rho_e / rho = ([0-9.eE+-]+)", p.stdout)
+    excess = float(m.group(1)) if m else float("nan")
     if p.returncode == 1:
         raise RuntimeError("input error in " + directory + ":\n" + p.stdout[-2000:])
     steps = 0
@@ -124,26 +141,26 @@ def run(ifem, directory, E, rho_s, refinement, fluid, scheme, dt, end_time):
     if p.returncode != 0:
         stop = [l for l in p.stdout.splitlines() if "run stopped" in l or "ifem:" in l]
         reason = (stop[-1].strip() if stop else "exit status %d" % p.returncode)
-    return (reason == "", reason, steps, wall, predicted)
+    return (reason == "", reason, steps, wall, predicted, excess)
 
 
 def predicted_bound(ifem, out, E, rho_s, refinement, fluid):
     """The start-up report's bound for the row (a run of one tiny step)."""
     d = os.path.join(out, "predict_E%g_r%g_l%d_f%d" % (E, rho_s, refinement, fluid))
-    return run(ifem, d, E, rho_s, refinement, fluid, "explicit", 1e-12, 1e-12)[4]
+    return run(ifem, d, E, rho_s, refinement, fluid, "explicit", 1e-12, 1e-12)[4:6]
 
 
 def study_row(ifem, out, E, rho_s, refinement, fluid, schemes, record):
-    pred = predicted_bound(ifem, out, E, rho_s, refinement, fluid)
+    pred, excess = predicted_bound(ifem, out, E, rho_s, refinement, fluid)
     end_time = STEPS_PER_BOUND * pred
     result = {"E": E, "rho_s": rho_s, "refinement": refinement, "fluid": fluid,
-              "predicted": pred}
+              "predicted": pred, "excess_density": excess}
 
     def probe(scheme, dt):
         d = os.path.join(out, "E%g_r%g_l%d_f%d_%s_dt%.4g" % (E, rho_s, refinement, fluid,
                                                              scheme, dt))
         t_end = max(end_time, MIN_STEPS * dt)
-        stable, reason, steps, wall, _ = run(ifem, d, E, rho_s, refinement, fluid, scheme,
+        stable, reason, steps, wall, _, _ = run(ifem, d, E, rho_s, refinement, fluid, scheme,
                                              dt, t_end)
         record({"E": E, "rho_s": rho_s, "refinement": refinement, "fluid": fluid,
                 "fluid_scheme": FLUID_TIME_SCHEME[0], "scheme": scheme,
@@ -151,7 +168,11 @@ def study_row(ifem, out, E, rho_s, refinement, fluid, schemes, record):
                 "stable": int(stable), "reason": reason, "wall_s": "%.2f" % wall})
         return stable
 
-    if "explicit" in schemes:
+    if "explicit" in schemes and LADDER:
+        outcomes = [(f * pred, probe("explicit", f * pred)) for f in LADDER]
+        result["stable_dt"] = max([dt for dt, s in outcomes if s], default=None)
+        result["unstable_dt"] = min([dt for dt, s in outcomes if not s], default=None)
+    elif "explicit" in schemes:
         dt = pred
         stable = probe("explicit", dt)
         lo, hi = (dt, None) if stable else (None, dt)
@@ -176,10 +197,12 @@ def study_row(ifem, out, E, rho_s, refinement, fluid, schemes, record):
     if "semi-implicit" in schemes:
         worst = None
         best = None
+        last = 0
         for f in SEMI_FACTORS:
-            dt = f * pred
-            if dt > 1e-2:
+            dt = min(f * pred, 1e-2)
+            if dt <= last:
                 break
+            last = dt
             if probe("semi-implicit", dt):
                 best = dt
             elif worst is None:
@@ -200,13 +223,14 @@ def figure(path, runs, results):
         for j, scheme in enumerate(["explicit", "semi-implicit"]):
             ax = axes[i][j]
             for r in runs:
-                if r["rho_s"] != ratio or r["scheme"] != scheme:
+                if r["rho_s"] != ratio or r["scheme"] != scheme or r["fluid"] != 16:
                     continue
                 marker = "o" if r["stable"] else "x"
                 color = "tab:green" if r["stable"] else "tab:red"
                 size = 10 + 8 * (r["refinement"] - 2)
                 ax.scatter(r["E"], r["dt"], marker=marker, c=color, s=size)
-            pred = sorted((r["E"], r["predicted"]) for r in results if r["rho_s"] == ratio)
+            pred = sorted((r["E"], r["predicted"]) for r in results
+                          if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == (3, 16))
             ax.plot([p[0] for p in pred], [p[1] for p in pred], "k--", lw=1,
                     label="predicted explicit bound")
             ax.set_xscale("log")
@@ -218,8 +242,9 @@ def figure(path, runs, results):
                 ax.set_ylabel("dt")
             if i == 0 and j == 0:
                 ax.legend(fontsize=7)
-    fig.suptitle("IFEM stability map (prm/stability_cavity.prm): o stable, x unstable; "
-                 "marker size: solid refinement", fontsize=10)
+    fig.suptitle("IFEM stability map (prm/stability_cavity.prm, fluid 16 x 16, %s): "
+                 "o stable, x unstable; marker size: solid refinement" % FLUID_TIME_SCHEME[0],
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
@@ -233,6 +258,10 @@ def main():
     ratios = [float(v) for v in opts["ratios"].split(",")] if opts["ratios"] else RATIOS
     schemes = opts["schemes"].split(",")
     FLUID_TIME_SCHEME[0] = opts["fluid_time_scheme"]
+    if opts["extra"]:
+        EXTRA.extend(opts["extra"].split(";"))
+    if opts["ladder"]:
+        LADDER.extend(float(v) for v in opts["ladder"].split(","))
     if opts["rows"]:
         # E:rho_s/rho:solid refinement:fluid cells per side, separated by ';'
         rows = [(float(e), float(r), int(l), int(n))
@@ -286,22 +315,25 @@ def main():
     def fmt(v):
         return "-" if v is None else "%.3g" % v
 
-    lines = ["| E | rho_s/rho | solid refinement | fluid cells | predicted | explicit: stable dt | "
+    lines = ["| E | rho_s/rho | solid refinement | fluid cells | rho_e/rho | predicted | explicit: stable dt | "
              "explicit: unstable dt | measured / predicted | semi-implicit: stable up to | "
              "semi-implicit: unstable at |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     with open(os.path.join(out, "bounds.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["E", "rho_s", "refinement", "fluid", "predicted", "stable_dt", "unstable_dt",
-                    "measured_over_predicted", "semi_stable_up_to", "semi_first_unstable"])
+        w.writerow(["E", "rho_s", "refinement", "fluid", "excess_density", "predicted",
+                    "stable_dt", "unstable_dt", "measured_over_predicted", "semi_stable_up_to",
+                    "semi_first_unstable"])
         for r in sorted(results, key=lambda r: (r["fluid"], r["refinement"], r["E"],
                                                 r["rho_s"])):
             lo, hi = r.get("stable_dt"), r.get("unstable_dt")
             ratio = math.sqrt(lo * hi) / r["predicted"] if lo and hi else None
-            w.writerow([r["E"], r["rho_s"], r["refinement"], r["fluid"], r["predicted"], lo, hi, ratio,
+            w.writerow([r["E"], r["rho_s"], r["refinement"], r["fluid"], r["excess_density"],
+                        r["predicted"], lo, hi, ratio,
                         r.get("semi_stable_up_to"), r.get("semi_first_unstable")])
-            lines.append("| %g | %g | %d | %d | %s | %s | %s | %s | %s | %s |" % (
-                r["E"], r["rho_s"], r["refinement"], r["fluid"], fmt(r["predicted"]), fmt(lo), fmt(hi),
+            lines.append("| %g | %g | %d | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+                r["E"], r["rho_s"], r["refinement"], r["fluid"], fmt(r["excess_density"]),
+                fmt(r["predicted"]), fmt(lo), fmt(hi),
                 fmt(ratio), fmt(r.get("semi_stable_up_to")), fmt(r.get("semi_first_unstable"))))
     with open(os.path.join(out, "bounds.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

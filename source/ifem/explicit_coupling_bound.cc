@@ -35,14 +35,17 @@ namespace ifem
 
     // h_f, and V_J = integral of the velocity shape functions; the velocity DoFs on the
     // boundary are left out of the excess density (held by Dirichlet conditions there)
-    TrilinosWrappers::MPI::Vector volume(fluid.locally_owned_dofs_set(), comm);
+    TrilinosWrappers::MPI::Vector        volume(fluid.locally_owned_dofs_set(), comm);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
     std::vector<types::global_dof_index> boundary;
     Vector<double>                       local(fe.n_dofs_per_cell());
     const QGauss<dim>                    quadrature(k_f + 1);
-    FEValues<dim> fe_values(fluid.get_mapping(), fe, quadrature, update_values | update_JxW_values);
-    double        h_f = std::numeric_limits<double>::max();
+    FEValues<dim>                        fe_values(fluid.get_mapping(),
+                            fe,
+                            quadrature,
+                            update_values | update_JxW_values);
+    double                               h_f = std::numeric_limits<double>::max();
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {

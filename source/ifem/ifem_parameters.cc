@@ -27,7 +27,8 @@ namespace ifem
         "capacitance: exactly, with the fluid's own factorisation, through a dense "
         "capacitance matrix (see 'Capacitance space'; the columns of J^{-1} on the fluid "
         "nodes the kernels reach are computed once): two back-substitutions and one dense "
-        "LU per step, whatever the stiffness; for steps whose fluid matrix is new (the first two of BDF2) GMRES is "
+        "LU per step, whatever the stiffness; for steps whose fluid matrix is new (the first "
+        "two of BDF2) GMRES is "
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
         "'Refactorisation iterations' says (cheap only while the solid hardly moves).");
       prm.declare_entry(
@@ -98,13 +99,14 @@ namespace ifem
         "stability map of doc/stability.md (measured / predicted 1.0 ... 1.4).");
       prm.declare_entry(
         "Backward Euler excess density limit",
-        "1.45",
+        "1.6",
         Patterns::Double(0),
         "The explicit coupling is unstable at every time step when the solid's spread "
         "excess mass per unit volume, rho_e = sum_I phi_J(x_I) (1 - rho/rho_s) m_I / V_J, "
         "exceeds this many times rho at a fluid node (about rho_s - rho inside a solid "
         "thicker than the kernel, less in a thinner one): the limit with backward Euler in "
-        "the fluid (doc/stability.md: the disk is stable at 1.31, unstable at 1.63).");
+        "the fluid (doc/stability.md: disks and leaflets are stable up to 1.62-1.68 and "
+        "unstable from 1.63-1.87).");
       prm.declare_entry("BDF2 excess density limit",
                         "2.75",
                         Patterns::Double(0),
@@ -160,17 +162,17 @@ namespace ifem
       semi_implicit_solve.refactorisation_iterations =
         prm.get_integer("Refactorisation iterations");
       semi_implicit_solve.max_iterations = prm.get_integer("Max semi-implicit iterations");
-      artificial_fluid_viscous_stress = prm.get_bool("Artificial fluid viscous stress");
-      tether_frequency                = prm.get_double("Tether frequency");
-      tether_damping_ratio            = prm.get_double("Tether damping ratio");
-      time_step_bound_constant        = prm.get_double("Time step bound constant");
+      artificial_fluid_viscous_stress    = prm.get_bool("Artificial fluid viscous stress");
+      tether_frequency                   = prm.get_double("Tether frequency");
+      tether_damping_ratio               = prm.get_double("Tether damping ratio");
+      time_step_bound_constant           = prm.get_double("Time step bound constant");
       excess_density_limit_backward_euler =
         prm.get_double("Backward Euler excess density limit");
       excess_density_limit_bdf2 = prm.get_double("BDF2 excess density limit");
       time_step_from_bound      = prm.get("Time step choice") == "from bound";
       time_step_safety_factor   = prm.get_double("Time step safety factor");
       allow_unstable_time_step  = prm.get_bool("Allow unstable time step");
-      check_power_identity            = prm.get_bool("Check power identity");
+      check_power_identity      = prm.get_bool("Check power identity");
     }
     prm.leave_subsection();
   }

@@ -34,8 +34,8 @@ namespace ifem
     , mpi_communicator(MPI_COMM_WORLD)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
   {
-    for (auto [grid, name] : {std::make_pair(&fluid_grid, "Fluid grid"),
-                              std::make_pair(&solid_grid, "Solid grid")})
+    for (auto [grid, name] :
+         {std::make_pair(&fluid_grid, "Fluid grid"), std::make_pair(&solid_grid, "Solid grid")})
       {
         prm.enter_subsection(name);
         grid->section = name;
@@ -128,9 +128,9 @@ namespace ifem
                     const double                                     dt,
                     const double                                     duration)
     {
-      const MPI_Comm comm = triangulation.get_communicator();
-      const auto     h_f  = node_spacing_range<dim>(triangulation, k_f, comm);
-      const auto     h_s  = node_spacing_range<dim>(solid.get_triangulation(), k_s, comm);
+      const MPI_Comm    comm = triangulation.get_communicator();
+      const auto        h_f  = node_spacing_range<dim>(triangulation, k_f, comm);
+      const auto        h_s  = node_spacing_range<dim>(solid.get_triangulation(), k_s, comm);
       const std::size_t n_weights = coupling.n_nonzeros();
 
       std::ostringstream out;
@@ -146,8 +146,9 @@ namespace ifem
           << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
 
       out << "  explicit-coupling bound: dt < " << std::setprecision(3) << bound.time_step()
-          << " (elastic: " << parameters.time_step_bound_constant << " (a/2)^2 h_f sqrt(rho/M) = "
-          << bound.elastic << ", a = " << bound.half_width << ", h_f = " << bound.fluid_spacing;
+          << " (elastic: " << parameters.time_step_bound_constant
+          << " (a/2)^2 h_f sqrt(rho/M) = " << bound.elastic << ", a = " << bound.half_width
+          << ", h_f = " << bound.fluid_spacing;
       if (!physics.tethered_nodes.empty())
         out << "; " << physics.tethered_nodes.size()
             << " tethered nodes, omega = " << parameters.tether_frequency
@@ -224,7 +225,8 @@ namespace ifem
     fluid::NavierStokes<dim> fluid(triangulation, fluid_parameters, boundary_conditions, timer);
     fluid.setup(scene.start_time);
     apply_initial_velocity(fluid, fluid_parameters, boundary_conditions, scene.start_time);
-    pcout << describe_fluid(fluid, fluid_parameters, triangulation, boundary_conditions, "Fluid");
+    pcout << describe_fluid(
+      fluid, fluid_parameters, triangulation, boundary_conditions, "Fluid");
 
     // the solid
     std::unique_ptr<solid::LagrangianSolid<dim>> solid_ptr;
@@ -264,22 +266,24 @@ namespace ifem
     IFEMSolver<dim> solver(fluid, solid, coupling, ifem_parameters, physics, timer);
     solver.initialise();
 
-    const unsigned int k_f     = fluid_parameters.velocity_degree;
+    const unsigned int k_f       = fluid_parameters.velocity_degree;
     const bool         fe_kernel = coupling_parameters.kernel == "fe";
-    const double       support = kernel_support(triangulation, k_f, coupling);
-    const bool         bdf2    = fluid_parameters.time_scheme == fluid::TimeScheme::bdf2;
-    const bool explicit_coupling = ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force;
-    ExplicitCouplingBound bound = estimate_explicit_coupling_bound(
-      fluid,
-      k_f,
-      fluid_parameters.density,
-      solid,
-      solver.lumped_mass(),
-      coupling,
-      fe_kernel ? 0.5 * (k_f + 1) : 0.5 * support,
-      ifem_parameters.time_step_bound_constant,
-      bdf2 ? ifem_parameters.excess_density_limit_bdf2 :
-             ifem_parameters.excess_density_limit_backward_euler);
+    const double       support   = kernel_support(triangulation, k_f, coupling);
+    const bool         bdf2      = fluid_parameters.time_scheme == fluid::TimeScheme::bdf2;
+    const bool         explicit_coupling =
+      ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force;
+    ExplicitCouplingBound bound =
+      estimate_explicit_coupling_bound(fluid,
+                                       k_f,
+                                       fluid_parameters.density,
+                                       solid,
+                                       solver.lumped_mass(),
+                                       coupling,
+                                       fe_kernel ? 0.5 * (k_f + 1) : 0.5 * support,
+                                       ifem_parameters.time_step_bound_constant,
+                                       bdf2 ?
+                                         ifem_parameters.excess_density_limit_bdf2 :
+                                         ifem_parameters.excess_density_limit_backward_euler);
     if (!physics.tethered_nodes.empty())
       {
         const double omega = ifem_parameters.tether_frequency;
@@ -292,6 +296,10 @@ namespace ifem
     const double dt = ifem_parameters.time_step_from_bound ?
                         ifem_parameters.time_step_safety_factor * bound.time_step() :
                         scene.time_step;
+    IFEM_CHECK_INPUT(std::isfinite(dt) && dt > 0,
+                     "IFEM/Time step choice: the estimated bound is not a finite positive "
+                     "time step here (the solid has no stiffness and no tethers); set "
+                     "Time/Time step and Time step choice = given");
     report_coupling(pcout,
                     triangulation,
                     k_f,
@@ -330,33 +338,33 @@ namespace ifem
                                           solid_parameters.tracked_points,
                                           ifem_parameters.check_power_identity);
 
-    const std::string  &dir     = scene.output_directory;
-    const bool          is_root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
+    const std::string &dir     = scene.output_directory;
+    const bool         is_root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
     // a restart continues from the checkpoint: the solver's state and the output series
-    const std::string checkpoint_file = dir + "/checkpoint.bin";
+    const std::string                checkpoint_file = dir + "/checkpoint.bin";
     const std::array<std::string, 3> series_names = {{scene.output_name, "solid", "particles"}};
-    const std::array<std::string, 3> series_fields = {{"fluid", "solid", "particles"}};
+    const std::array<std::string, 3> series_fields  = {{"fluid", "solid", "particles"}};
     auto                             written_series = [&](const std::string &prefix) {
       std::string list;
       for (unsigned int i = 0; i < 3; ++i)
         if (scene.output_fields.count(series_fields[i]))
-          list += " " + prefix + series_names[i] +
-                  (scene.xdmf_output && i < 2 ? ".xdmf" : ".pvd");
+          list +=
+            " " + prefix + series_names[i] + (scene.xdmf_output && i < 2 ? ".xdmf" : ".pvd");
       return list;
     };
-    const std::vector<double>        signature    = {
-      double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
-      double(fluid.n_dofs()),
-      double(solid.n_dofs()),
-      dt,
-      scene.start_time};
-    unsigned int       first_step = 1;
-    io::CheckpointData resumed;
+    const std::vector<double> signature  = {double(
+                                             Utilities::MPI::n_mpi_processes(mpi_communicator)),
+                                            double(fluid.n_dofs()),
+                                            double(solid.n_dofs()),
+                                            dt,
+                                            scene.start_time};
+    unsigned int              first_step = 1;
+    io::CheckpointData        resumed;
     if (scene.resume)
       {
-        resumed                    = io::CheckpointData::read(checkpoint_file, mpi_communicator);
-        const auto &then = resumed.array("scene/signature");
-        auto describe = [](const std::vector<double> &v) {
+        resumed              = io::CheckpointData::read(checkpoint_file, mpi_communicator);
+        const auto &then     = resumed.array("scene/signature");
+        auto        describe = [](const std::vector<double> &v) {
           std::ostringstream d;
           d << int(v[0]) << " MPI ranks, " << int(v[1]) << " fluid and " << int(v[2])
             << " solid DoFs, dt = " << v[3] << ", start time " << v[4];
@@ -396,8 +404,8 @@ namespace ifem
 
     // output series
     const auto &fields = scene.output_fields;
-    const auto format = scene.xdmf_output ? io::OutputSeries::Format::xdmf :
-                                            io::OutputSeries::Format::vtu;
+    const auto  format =
+      scene.xdmf_output ? io::OutputSeries::Format::xdmf : io::OutputSeries::Format::vtu;
     io::OutputSeries fluid_series(dir, scene.output_name, mpi_communicator, format);
     io::OutputSeries solid_series(dir, "solid", mpi_communicator, format);
     io::OutputSeries particle_series(dir, "particles", mpi_communicator);
@@ -422,7 +430,7 @@ namespace ifem
         data.texts["series/" + series_names[i]] = all_series[i]->save_state();
       data.write(checkpoint_file, mpi_communicator);
     };
-    auto             write_output = [&]() {
+    auto write_output = [&]() {
       if (scene.output_interval == 0)
         return;
       TimerOutput::Scope scope(timer, "output: VTU");
@@ -456,8 +464,8 @@ namespace ifem
                                  solver.point_force());
     };
 
-    const unsigned int n_steps = static_cast<unsigned int>(
-      std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+    const unsigned int n_steps =
+      static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
     if (scene.resume)
       compute_qoi();
     else
@@ -515,8 +523,7 @@ namespace ifem
         pcout << "  run stopped after t = " << std::setprecision(6) << solver.time();
         if (scene.output_interval && !fields.empty())
           {
-            pcout << "; the last good state is the last record of"
-                  << written_series(dir + "/");
+            pcout << "; the last good state is the last record of" << written_series(dir + "/");
           }
         pcout << std::endl;
         throw;
@@ -543,9 +550,10 @@ namespace ifem
               << stats.max_iterations << "), " << stats.factorisations
               << " factorisations of J + L (" << stats.nonzeros << " non-zeros); "
               << stats.capacitance_solves << " capacitance solves ("
-              << stats.capacitance_band_solves << " in the fluid band's space; the last of size "
-              << stats.capacitance_size << "), "
-              << stats.capacitance_columns << " columns of J^-1" << std::defaultfloat << "\n";
+              << stats.capacitance_band_solves
+              << " in the fluid band's space; the last of size " << stats.capacitance_size
+              << "), " << stats.capacitance_columns << " columns of J^-1" << std::defaultfloat
+              << "\n";
       }
     if (options.print_timing)
       pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()

@@ -65,13 +65,13 @@ namespace ifem
    */
   template <int dim>
   ExplicitCouplingBound
-  estimate_explicit_coupling_bound(const fluid::NavierStokes<dim>      &fluid,
-                                   const unsigned int                   k_f,
-                                   const double                         rho,
-                                   const solid::LagrangianSolid<dim>   &solid,
-                                   const Vector<double>                &lumped_mass,
+  estimate_explicit_coupling_bound(const fluid::NavierStokes<dim>        &fluid,
+                                   const unsigned int                     k_f,
+                                   const double                           rho,
+                                   const solid::LagrangianSolid<dim>     &solid,
+                                   const Vector<double>                  &lumped_mass,
                                    const coupling::CouplingOperator<dim> &coupling,
-                                   const double                         half_width,
-                                   const double                         elastic_constant,
-                                   const double                         excess_density_limit);
+                                   const double                           half_width,
+                                   const double                           elastic_constant,
+                                   const double                           excess_density_limit);
 } // namespace ifem

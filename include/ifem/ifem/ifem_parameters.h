@@ -39,7 +39,7 @@ namespace ifem
     /** C of the explicit coupling's bound dt < C (a/2)^2 h_f sqrt(rho / M). */
     double time_step_bound_constant = 1.6;
     /** The explicit coupling's limit of the spread excess density / rho, per fluid scheme. */
-    double excess_density_limit_backward_euler = 1.45;
+    double excess_density_limit_backward_euler = 1.6;
     double excess_density_limit_bdf2           = 2.75;
     /** Take dt = safety factor * bound instead of Time/Time step. */
     bool   time_step_from_bound    = false;
