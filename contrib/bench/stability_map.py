@@ -235,7 +235,10 @@ def figure(path, runs, results):
                     label="predicted explicit bound")
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_title("%s, rho_s/rho = %g" % (scheme, ratio), fontsize=9)
+            excess = [r["excess_density"] for r in results
+                      if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == (3, 16)]
+            ax.set_title("%s, rho_s/rho = %g%s" % (
+                scheme, ratio, " (rho_e/rho = %.3g)" % excess[0] if excess else ""), fontsize=9)
             if i == len(ratios) - 1:
                 ax.set_xlabel("E")
             if j == 0:
