@@ -17,6 +17,7 @@
 #include <ifem/io/output_series.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -107,6 +108,49 @@ namespace ifem
     }
 
     /**
+     * The number of solid points whose kernel reaches a velocity node on the fluid's
+     * boundary (where the velocity is usually prescribed). Collective.
+     */
+    template <int dim>
+    unsigned int
+    points_reaching_boundary(const fluid::NavierStokes<dim>        &fluid,
+                             const coupling::CouplingOperator<dim> &coupling)
+    {
+      const auto                          &dof_handler = fluid.get_dof_handler();
+      const MPI_Comm                       comm        = dof_handler.get_communicator();
+      std::vector<types::global_dof_index> face_dofs(dof_handler.get_fe().n_dofs_per_face());
+      std::vector<types::global_dof_index> marked;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              {
+                face->get_dof_indices(face_dofs);
+                marked.insert(marked.end(), face_dofs.begin(), face_dofs.end());
+              }
+      std::sort(marked.begin(), marked.end());
+      marked.erase(std::unique(marked.begin(), marked.end()), marked.end());
+      TrilinosWrappers::MPI::Vector marks(fluid.locally_owned_dofs_set(), comm);
+      marks.add(marked, std::vector<double>(marked.size(), 1.));
+      marks.compress(VectorOperation::add);
+      TrilinosWrappers::MPI::Vector ghosted(fluid.locally_owned_dofs_set(),
+                                            coupling.get_nodes().relevant_dofs(),
+                                            comm);
+      ghosted = marks;
+
+      const auto  &node_dofs = coupling.get_nodes().dofs;
+      unsigned int count     = 0;
+      for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
+        for (const auto &[node, phi] : coupling.local_row(r))
+          if (ghosted[node_dofs[node][0]] > 0)
+            {
+              ++count;
+              break;
+            }
+      return Utilities::MPI::sum(count, comm);
+    }
+
+    /**
      * The start-up lines of the coupling: the kernel and its support in fluid node
      * spacings, the node spacings of fluid and solid and their ratio (Remark iv), and the
      * estimated bounds of the explicit coupling (doc/stability.md) against @p dt.
@@ -121,6 +165,7 @@ namespace ifem
                     const coupling::CouplingOperator<dim>           &coupling,
                     const bool                                       fe_kernel,
                     const double                                     support,
+                    const unsigned int                               near_boundary,
                     const typename IFEMSolver<dim>::Physics         &physics,
                     const IFEMParameters                            &parameters,
                     const ExplicitCouplingBound                     &bound,
@@ -144,6 +189,11 @@ namespace ifem
           << h_f.second << ", solid " << h_s.first << " ... " << h_s.second
           << "; fluid/solid = " << std::setprecision(3) << h_f.first / h_s.first
           << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
+      if (near_boundary > 0)
+        out << "  " << near_boundary
+            << " solid points have fluid boundary nodes in their kernel's support: their "
+               "velocity includes the boundary's prescribed one (near a moving wall the "
+               "solid is dragged along, doc/stability.md)\n";
 
       out << "  explicit-coupling bound: dt < " << std::setprecision(3) << bound.time_step()
           << " (elastic: " << parameters.time_step_bound_constant
@@ -308,6 +358,7 @@ namespace ifem
                     coupling,
                     fe_kernel,
                     support,
+                    points_reaching_boundary(fluid, coupling),
                     physics,
                     ifem_parameters,
                     bound,
