@@ -13,7 +13,8 @@ namespace ifem
         Patterns::Selection("explicit|semi-implicit"),
         "explicit: the paper's Section 2.6, the interaction force of a step computed from the "
         "state at its start; stable only within the bounds the start-up report prints "
-        "(doc/stability.md). semi-implicit: the solid moves with the step's new fluid velocity, x^{n+1} = x^n "
+        "(doc/stability.md). semi-implicit: the solid moves with the step's new fluid "
+        "velocity, x^{n+1} = x^n "
         "+ dt Phi v^{n+1}, and its force is linearised about x^n, so the fluid's matrix gains "
         "Phi^T ((1 - rho/rho_s) M / dt + dt K) Phi (M the lumped mass, K the tangent "
         "stiffness, and the tethers' springs and dampers): stable at the fluid's own time "
