@@ -372,7 +372,9 @@ namespace ifem
                 << std::setprecision(3) << bound.excess_density_ratio
                 << " times the fluid's, above the explicit coupling's limit "
                 << bound.excess_density_limit
-                << " (IFEM/*excess density limit): the explicit coupling is unstable at "
+                << (bdf2 ? " (IFEM/BDF2 excess density limit)" :
+                           " (IFEM/Backward Euler excess density limit)")
+                << ": the explicit coupling is unstable at "
                    "every time step (doc/stability.md). Use IFEM/Coupling scheme = "
                    "semi-implicit, or IFEM/Allow unstable time step = true to run anyway";
         IFEM_CHECK_INPUT(bound.excess_density_stable(), density.str());
