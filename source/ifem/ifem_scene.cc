@@ -108,13 +108,13 @@ namespace ifem
     }
 
     /**
-     * The number of solid points whose kernel reaches a velocity node on the fluid's
-     * boundary (where the velocity is usually prescribed). Collective.
+     * 1 on the DoFs of the fluid's boundary faces (where the velocity is usually
+     * prescribed), 0 elsewhere; ghosted over the coupling's nodes. Collective.
      */
     template <int dim>
-    unsigned int
-    points_reaching_boundary(const fluid::NavierStokes<dim>        &fluid,
-                             const coupling::CouplingOperator<dim> &coupling)
+    TrilinosWrappers::MPI::Vector
+    boundary_marks(const fluid::NavierStokes<dim>        &fluid,
+                   const coupling::CouplingOperator<dim> &coupling)
     {
       const auto                          &dof_handler = fluid.get_dof_handler();
       const MPI_Comm                       comm        = dof_handler.get_communicator();
@@ -137,45 +137,50 @@ namespace ifem
                                             coupling.get_nodes().relevant_dofs(),
                                             comm);
       ghosted = marks;
+      return ghosted;
+    }
 
+    /** The number of solid points whose kernel reaches a node with @p marks > 0. Collective. */
+    template <int dim>
+    unsigned int
+    points_reaching_boundary(const coupling::CouplingOperator<dim> &coupling,
+                             const TrilinosWrappers::MPI::Vector   &marks)
+    {
       const auto  &node_dofs = coupling.get_nodes().dofs;
       unsigned int count     = 0;
       for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
         for (const auto &[node, phi] : coupling.local_row(r))
-          if (ghosted[node_dofs[node][0]] > 0)
+          if (marks[node_dofs[node][0]] > 0)
             {
               ++count;
               break;
             }
-      return Utilities::MPI::sum(count, comm);
+      return Utilities::MPI::sum(count, marks.get_mpi_communicator());
     }
 
     /**
      * The start-up lines of the coupling: the kernel and its support in fluid node
-     * spacings, the node spacings of fluid and solid and their ratio (Remark iv), and the
+     * spacings, the node spacings @p h_f and @p h_s (min, max) of fluid and solid and their
+     * ratio (Remark iv), the number of solid points reaching the boundary, and the
      * estimated bounds of the explicit coupling (doc/stability.md) against @p dt.
      */
     template <int dim>
     void
-    report_coupling(ConditionalOStream                              &pcout,
-                    const parallel::distributed::Triangulation<dim> &triangulation,
-                    const unsigned int                               k_f,
-                    const solid::LagrangianSolid<dim>               &solid,
-                    const unsigned int                               k_s,
-                    const coupling::CouplingOperator<dim>           &coupling,
-                    const bool                                       fe_kernel,
-                    const double                                     support,
-                    const unsigned int                               near_boundary,
-                    const typename IFEMSolver<dim>::Physics         &physics,
-                    const IFEMParameters                            &parameters,
-                    const ExplicitCouplingBound                     &bound,
-                    const bool                                       bdf2,
-                    const double                                     dt,
-                    const double                                     duration)
+    report_coupling(ConditionalOStream                      &pcout,
+                    const std::pair<double, double>         &h_f,
+                    const std::pair<double, double>         &h_s,
+                    const unsigned int                       k_f,
+                    const coupling::CouplingOperator<dim>   &coupling,
+                    const bool                               fe_kernel,
+                    const double                             support,
+                    const unsigned int                       near_boundary,
+                    const typename IFEMSolver<dim>::Physics &physics,
+                    const IFEMParameters                    &parameters,
+                    const ExplicitCouplingBound             &bound,
+                    const bool                               bdf2,
+                    const double                             dt,
+                    const double                             duration)
     {
-      const MPI_Comm    comm = triangulation.get_communicator();
-      const auto        h_f  = node_spacing_range<dim>(triangulation, k_f, comm);
-      const auto        h_s  = node_spacing_range<dim>(solid.get_triangulation(), k_s, comm);
       const std::size_t n_weights = coupling.n_nonzeros();
 
       std::ostringstream out;
@@ -322,13 +327,19 @@ namespace ifem
     const bool         bdf2      = fluid_parameters.time_scheme == fluid::TimeScheme::bdf2;
     const bool         explicit_coupling =
       ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force;
+    const auto            h_f   = node_spacing_range<dim>(triangulation, k_f, mpi_communicator);
+    const auto            h_s   = node_spacing_range<dim>(solid.get_triangulation(),
+                                             solid_parameters.degree,
+                                             mpi_communicator);
+    const auto            marks = boundary_marks(fluid, coupling);
     ExplicitCouplingBound bound =
       estimate_explicit_coupling_bound(fluid,
-                                       k_f,
+                                       h_f.first,
                                        fluid_parameters.density,
                                        solid,
                                        solver.lumped_mass(),
                                        coupling,
+                                       marks,
                                        fe_kernel ? 0.5 * (k_f + 1) : 0.5 * support,
                                        ifem_parameters.time_step_bound_constant,
                                        bdf2 ?
@@ -351,14 +362,13 @@ namespace ifem
                      "time step here (the solid has no stiffness and no tethers); set "
                      "Time/Time step and Time step choice = given");
     report_coupling(pcout,
-                    triangulation,
+                    h_f,
+                    h_s,
                     k_f,
-                    solid,
-                    solid_parameters.degree,
                     coupling,
                     fe_kernel,
                     support,
-                    points_reaching_boundary(fluid, coupling),
+                    points_reaching_boundary(coupling, marks),
                     physics,
                     ifem_parameters,
                     bound,

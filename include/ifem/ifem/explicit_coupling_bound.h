@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <ifem/coupling/coupling_operator.h>
@@ -58,19 +59,23 @@ namespace ifem
 
 
   /**
-   * The bounds of ExplicitCouplingBound for the fluid @p fluid (velocity degree @p k_f,
-   * density @p rho), the solid @p solid with lumped nodal masses @p lumped_mass (per solid
-   * DoF) and the kernel's support half-width @p half_width (in fluid node spacings), with
-   * the constants @p elastic_constant (C) and @p excess_density_limit. Collective.
+   * The bounds of ExplicitCouplingBound for the fluid @p fluid (smallest velocity-node
+   * spacing @p fluid_spacing, density @p rho), the solid @p solid with lumped nodal masses
+   * @p lumped_mass (per solid DoF) and the kernel's support half-width @p half_width (in
+   * fluid node spacings), with the constants @p elastic_constant (C) and
+   * @p excess_density_limit. @p boundary_marks is positive on the velocity DoFs of the
+   * fluid's boundary, which the excess density leaves out; it must be readable at the DoFs
+   * of the coupling's nodes (ghosted over FluidNodes::relevant_dofs()). Collective.
    */
   template <int dim>
   ExplicitCouplingBound
   estimate_explicit_coupling_bound(const fluid::NavierStokes<dim>        &fluid,
-                                   const unsigned int                     k_f,
+                                   const double                           fluid_spacing,
                                    const double                           rho,
                                    const solid::LagrangianSolid<dim>     &solid,
                                    const Vector<double>                  &lumped_mass,
                                    const coupling::CouplingOperator<dim> &coupling,
+                                   const TrilinosWrappers::MPI::Vector   &boundary_marks,
                                    const double                           half_width,
                                    const double                           elastic_constant,
                                    const double                           excess_density_limit);
