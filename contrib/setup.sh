@@ -11,8 +11,20 @@ if [ "${1:-}" = "--tests" ]; then
   shift
 fi
 bash "$here/contrib/install-dependencies.sh"
+echo "setup: configuring (cmake)"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DIFEM_DEBUG_TESTS=$debug_tests "$@" \
   > "$here/build.log" 2>&1 || { cat "$here/build.log"; exit 1; }
-cmake --build "$here/build" -j "$(nproc)" >> "$here/build.log" 2>&1 \
-  || { tail -n 60 "$here/build.log"; exit 1; }
+# the build takes ~15 minutes on a fresh machine (seconds with ccache): its progress lines
+# are shown, everything it prints is kept in build.log
+echo "setup: building in $here/build (progress below, full log in build.log)"
+set +e
+cmake --build "$here/build" -j "$(nproc)" 2>&1 | tee -a "$here/build.log" |
+  grep --line-buffered -E '^\[ *[0-9]+%\] (Building|Linking)' |
+  sed -u -E 's|^(\[ *[0-9]+%\]) (Building CXX object\|Linking CXX [a-z ]*) .*/([^/]+)$|  \1 \2 \3|'
+status=${PIPESTATUS[0]}
+set -e
+if [ "$status" -ne 0 ]; then
+  tail -n 60 "$here/build.log"
+  exit 1
+fi
 echo "setup: built $here/build/ifem$([ $debug_tests = ON ] && echo ' and ifem_debug') (log: build.log)"

@@ -239,3 +239,120 @@ ifem_add_prm_test(NAME stability_soft_disk_inverts_stops EXIT 2 ABS 1e-10 REL 1e
 ifem_add_prm_test(NAME stability_disk_at_lid_stops EXIT 2 ABS 1e-10 REL 1e-4)
 ifem_add_prm_test(NAME stability_disk_at_wall_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME stability_re1000_short ABS 1e-10 REL 1e-6)
+
+# The box may lie anywhere: the falling disk translated by (-1, -5) gives the untranslated
+# run's numbers (falling_disk_translated.prm), serially and on 2 ranks
+ifem_add_prm_test(NAME falling_disk_translated ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_translated NPROC 2 ABS 1e-10 REL 1e-6)
+
+# --- bench scripts (contrib/bench/): a smoke run of each on a tiny input, label `bench`,
+# so that a change that breaks a bench fails here. Each checks the exit status and that
+# the script prints its figures (the regular expressions); where the input has a known
+# answer (the references, a run compared with itself) the figure is asserted.
+#
+#   ifem_add_script_test(NAME name LABEL label [PROCESSORS n] COMMAND arg ... EXPECT regex ...)
+#
+# runs the command (arguments joined by ^ for tests/run_bench_smoke.cmake) in a fresh
+# directory with IFEM, BENCH (bench_coupling_cost) and OUT set, and requires exit status 0
+# and a match of every regular expression.
+set(IFEM_BENCH ${CMAKE_SOURCE_DIR}/contrib/bench)
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+function(ifem_add_script_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;PROCESSORS" "COMMAND;EXPECT" ${ARGN})
+  string(JOIN "^" _command ${T_COMMAND})
+  string(JOIN "~" _expect ${T_EXPECT})
+  add_test(NAME ${T_NAME}
+    COMMAND ${CMAKE_COMMAND}
+      -DIFEM=$<TARGET_FILE:ifem>
+      -DBENCH=$<TARGET_FILE:bench_coupling_cost>
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}
+      "-DCOMMAND=${_command}"
+      "-DEXPECT=${_expect}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_smoke.cmake)
+  set_tests_properties(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT 300)
+  if(T_PROCESSORS)
+    set_tests_properties(${T_NAME} PROPERTIES PROCESSORS ${T_PROCESSORS})
+  endif()
+endfunction()
+function(ifem_add_bench_test)
+  cmake_parse_arguments(T "" "NAME" "COMMAND;EXPECT" ${ARGN})
+  ifem_add_script_test(NAME bench_${T_NAME} LABEL bench COMMAND ${T_COMMAND} EXPECT ${T_EXPECT})
+endfunction()
+set(_py ${SYSTEM_PYTHON3})
+set(_ifem $<TARGET_FILE:ifem>)
+
+# the references: Eq. 24 and the exact Stokes value of benchmarks.md, section 1
+ifem_add_bench_test(NAME falling_disk_reference
+  COMMAND ${_py} ${IFEM_BENCH}/falling_disk_reference.py
+  EXPECT "eq24 1\\.75234" "exact 1\\.75369")
+ifem_add_bench_test(NAME coupling_cost
+  COMMAND bash ${IFEM_BENCH}/coupling_cost.sh fe 1000 ""
+  EXPECT "fe +[0-9]+ +1000 +[0-9]+")
+ifem_add_bench_test(NAME csm1
+  COMMAND bash ${IFEM_BENCH}/csm1.sh 0 1
+  EXPECT "level +DoFs" "0 +[0-9]+ +-[0-9.e-]+ +[0-9.e-]+ +-[0-9.e-]+")
+ifem_add_bench_test(NAME dfg_2d1
+  COMMAND bash ${IFEM_BENCH}/dfg_2d1.sh 0
+  EXPECT "0 +[0-9]+ +5\\.[0-9]+ +[0-9.e+-]+ +[0-9.]+ ")
+ifem_add_bench_test(NAME imex_step_cost
+  COMMAND bash ${IFEM_BENCH}/imex_step_cost.sh 0 20
+  EXPECT "0 +[0-9]+ +[0-9.]+ ")
+# csm3.py on a short coarse run of its scene (three swings); dfg_2d2.py on a synthetic
+# series with a known answer (tests/bench_inputs/dfg_2d2_synthetic.py: St = 0.3, cL,max = 1,
+# cD,max = 3.24), since the shedding takes too long to develop for a smoke test
+ifem_add_bench_test(NAME csm3
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/csm3.prm --no-timing --set 'Solid/Degree=1' --set 'Time/End time=3.5' --set 'Time/Time step=0.01' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/csm3.py run/solid_points.csv"
+  EXPECT "u_y" "[Ff]requency")
+ifem_add_bench_test(NAME dfg_2d2
+  COMMAND bash -c "${_py} ${CMAKE_CURRENT_SOURCE_DIR}/bench_inputs/dfg_2d2_synthetic.py > series.csv && ${_py} ${IFEM_BENCH}/dfg_2d2.py series.csv 1"
+  EXPECT "cD,max = 3\\.2400" "cL,max = 1\\.0000" "St     = 0\\.3000")
+# the falling-disk scripts on a coarse Stokes disk over a few steps
+set(_coarse_disk "--set 'Fluid grid/Arguments=10, 25 : 0, 0 : 2, 5 : true' --set 'Solid grid/Initial global refinements=2'")
+ifem_add_bench_test(NAME falling_disk_richardson
+  COMMAND bash -c "END_TIME=0.012 T0=0.004 SETS=\"--set 'Fluid grid/Arguments=10, 25 : 0, 0 : 2, 5 : true'\" bash ${IFEM_BENCH}/falling_disk_richardson.sh"
+  EXPECT "level 1: v_t = [0-9.]+" "level 2: v_t = [0-9.]+" "Richardson 2 v2 - v1 = [0-9.]+ .*against the exact Stokes value \\(1\\.75369")
+ifem_add_bench_test(NAME falling_disk_study
+  COMMAND bash -c "printf '%s\\n' \"coarse rkpm | ${_coarse_disk} --set Time/End\\ time=0.012 --set Time/Time\\ step=2e-4\" > cases && T0=0.004 bash ${IFEM_BENCH}/falling_disk_study.sh cases"
+  EXPECT "coarse rkpm +[0-9]+ +[0-9]+ +[0-9.]+ +[-+0-9.]+%")
+ifem_add_bench_test(NAME falling_disk_figures
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --no-timing ${_coarse_disk} --set 'Time/End time=0.004' --set 'Time/Time step=2e-4' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_figures.py velocity velocity.png 10 coarse=run/solid_quantities.csv && test -s velocity.png && echo figure written"
+  EXPECT "figure written")
+# the leaflet's scripts on a few semi-implicit steps; tip_difference.py compares the run
+# with itself (difference exactly 0)
+set(_leaflet_run "${_ifem} ${CMAKE_SOURCE_DIR}/prm/leaflet.prm --no-timing --set 'Time/End time=0.01' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log")
+ifem_add_bench_test(NAME leaflet_figures
+  COMMAND bash -c "${_leaflet_run} && ${_py} ${IFEM_BENCH}/leaflet_figures.py tip.png run=run/solid_quantities.csv && test -s tip.png && echo figure written"
+  EXPECT "max \\|u\\|" "figure written")
+ifem_add_bench_test(NAME tip_difference
+  COMMAND bash -c "${_leaflet_run} && ${_py} ${IFEM_BENCH}/tip_difference.py run/solid_quantities.csv run/solid_quantities.csv"
+  EXPECT "run/solid_quantities.csv +[0-9.e+-]+ +0\\.00%")
+ifem_add_bench_test(NAME openifem_leaflet_study
+  COMMAND bash -c "echo 'short | --set Time/End\\ time=0.02' > cases && bash ${IFEM_BENCH}/openifem_leaflet_study.sh cases"
+  EXPECT "short +[0-9]+ +[0-9]+ +[-0-9.e]+ +[-0-9.e]+")
+ifem_add_bench_test(NAME stability_study
+  COMMAND bash -c "JOBS=1 bash ${IFEM_BENCH}/stability_study.sh smoke"
+  EXPECT "== smoke")
+ifem_add_bench_test(NAME sign_flip_check
+  COMMAND ${_py} ${IFEM_BENCH}/sign_flip_check.py --ifem ${_ifem} --only "cavity BE rho_s 2.5 ref 3 fluid 8"
+  EXPECT "1 of 1 cases sorted right")
+
+# --- coupled answers against independent expectations -----------------------------------
+# The Stokes falling disk against the exact Stokes terminal velocity (1.00077 x Eq. 24,
+# benchmarks.md section 1) by the two-run recipe of contrib/bench/falling_disk_richardson.sh
+# (the FE kernel on the shipped mesh refined locally once and twice, Aitken in time,
+# Richardson in the mesh size): asserted within 0.5 % (measured -0.24 %; the interface's
+# first-order error is 3.3 % and 1.7 % in the two runs, so a broken coupling, kernel or
+# extrapolation lands far outside the band). About 35 s on 2 cores.
+ifem_add_script_test(NAME falling_disk_richardson_within LABEL coupled PROCESSORS 2
+  COMMAND bash -c "WITHIN=0.5 bash ${IFEM_BENCH}/falling_disk_richardson.sh"
+  EXPECT "within 0.5 % of the exact Stokes value: yes")
+# The explicit and the semi-implicit coupling converge to each other as dt halves, at the
+# first order of the explicit coupling's lag (contrib/bench/scheme_convergence.py): the
+# coarse falling disk of falling_disk_short.prm to t = 0.008 at dt = 4e-4, 2e-4, 1e-4; the
+# gap in the centroid's velocity (4.2e-2, 2.1e-2, 1.1e-2) halves with dt, observed order
+# 0.98 (0.99 at 5e-5), asserted 1 +- 0.15.
+ifem_add_script_test(NAME scheme_convergence LABEL coupled
+  COMMAND ${_py} ${IFEM_BENCH}/scheme_convergence.py --ifem ${_ifem} --steps 4e-4,2e-4,1e-4
+    --set "Fluid grid/Arguments=20, 50 : 0, 0 : 2, 5 : true"
+    --set "Solid grid/Initial global refinements=2" --expect-order 1 --tolerance 0.15
+  EXPECT "expected 1.0 \\+- 0.15: yes")

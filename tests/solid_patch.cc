@@ -4,7 +4,14 @@
 // - the lumped masses sum to rho_s |Omega_0|;
 // - a rigid rotation of the solid and a rigid velocity field give no internal force and no
 //   artificial-fluid viscous force;
-// - Eq. 23a: with zero stress the interaction force is -(1 - rho/rho_s) m_I (a_I - g).
+// - Eq. 23a: with zero stress the interaction force is -(1 - rho/rho_s) m_I (a_I - g);
+// - the assembled tangent stiffness K = d f_int / du (LagrangianSolid::tangent_stiffness,
+//   what the semi-implicit coupling and the sign-flip eigenvalue use) against central
+//   differences of the internal force, at a large rotation with strain, for every material.
+//   Printed: whether the relative error max |K d - FD| / max |K d| is below 1e-6. The
+//   difference quotient with step 1e-6 (relative to the displacement) has truncation and
+//   round-off errors of about 1e-9 here; a missing term (e.g. the geometric stiffness at a
+//   0.9 rad rotation) gives an error of order 1.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -170,6 +177,68 @@ namespace
               << -(1 - 1. / 3) * m_sum * 2 << "), sum F_y = " << sum_y << " (expected "
               << (1 - 1. / 3) * m_sum * (-10) << ")" << std::endl;
   }
+
+
+
+  template <int dim>
+  void
+  check_tangent(const unsigned int degree, const std::string &model)
+  {
+    GridDescription grid;
+    grid.section   = "Solid grid";
+    grid.generator = "subdivided_hyper_rectangle";
+    grid.arguments =
+      dim == 2 ? "4, 3 : 0, 0 : 1, 0.75 : false" : "3, 2, 2 : 0, 0, 0 : 1, 0.5, 0.5 : false";
+    grid.initial_refinements   = 0;
+    grid.vertex_transformation = dim == 2 ?
+                                   "x + 0.08*sin(5*y) + 0.05*x*y; y + 0.06*sin(4*x)" :
+                                   "x + 0.08*sin(5*y); y + 0.06*sin(4*z); z + 0.05*x*y";
+    solid::MaterialParameters material;
+    material.model         = model;
+    material.young_modulus = 1e4;
+    material.poisson_ratio = 0.3;
+    material.density       = 3;
+    solid::LagrangianSolid<dim> solid(grid, material, degree, MPI_COMM_WORLD);
+
+    // u: a rotation by 0.9 rad about z with a 5 % stretch and a shear that varies in space
+    Vector<double> u(solid.n_dofs()), d(solid.n_dofs());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      {
+        const Point<dim> X = solid.reference_node(n);
+        Point<dim>       y = X;
+        y[0] *= 1.05;
+        y[0] += 0.03 * std::sin(3 * X[1]);
+        const double angle = 0.9;
+        Point<dim>   x     = y;
+        x[0]               = std::cos(angle) * y[0] - std::sin(angle) * y[1];
+        x[1]               = std::sin(angle) * y[0] + std::cos(angle) * y[1];
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            u[solid.node_dofs(n)[c]] = x[c] - X[c];
+            d[solid.node_dofs(n)[c]] = std::sin(1.3 * n + 0.7 * c + 0.1);
+          }
+      }
+    SparseMatrix<double> K;
+    Vector<double>       f0, Kd(solid.n_dofs()), f_plus, f_minus;
+    solid.tangent_stiffness(u, K, f0);
+    K.vmult(Kd, d);
+    const double   h = 1e-6 * u.linfty_norm();
+    Vector<double> u_plus(u), u_minus(u);
+    u_plus.add(h, d);
+    u_minus.add(-h, d);
+    solid.internal_force(u_plus, f_plus);
+    solid.internal_force(u_minus, f_minus);
+    Vector<double> error(f_plus);
+    error -= f_minus;
+    error /= 2 * h;
+    error -= Kd;
+    const double relative = error.linfty_norm() / Kd.linfty_norm();
+    std::cout << dim << "d Q" << degree << " " << model
+              << ": tangent stiffness against central differences, relative error below 1e-6: "
+              << (relative < 1e-6 ? "yes" : "no") << std::endl;
+    if (getenv("IFEM_PRINT_TANGENT_ERROR"))
+      std::cout << "  (relative error " << relative << ")" << std::endl;
+  }
 } // namespace
 
 
@@ -183,5 +252,12 @@ main(int argc, char **argv)
       {
         check<2>(degree, model);
         check<3>(degree, model);
+      }
+  for (const std::string model :
+       {"st venant kirchhoff", "mooney rivlin", "neo hookean", "hooke"})
+    for (const unsigned int degree : {1u, 2u})
+      {
+        check_tangent<2>(degree, model);
+        check_tangent<3>(degree, model);
       }
 }

@@ -2,7 +2,7 @@
 """Pictures of falling-disk runs: the paper's Figs. 8, 9 and 10, and the error-against-run-
 time plot of falling_disk_study.sh.
 
-Needs matplotlib and VTK's Python module (`bash contrib/install-dependencies.sh --plots`; run with
+Needs matplotlib, and for fields and stresses VTK's Python module (`bash contrib/install-dependencies.sh --plots`; run with
 /usr/bin/python3).
 
   falling_disk_figures.py fields RUN_DIR OUT.png [RECORDS]   # Fig. 8: |v| and the disk
@@ -14,7 +14,7 @@ RUN_DIR is an output directory of an ifem falling-disk run (fluid.pvd, solid.pvd
 RECORDS a comma-separated list of record numbers (default: three spread over the run).
 """
 import csv
-import math
+import os
 import re
 import sys
 
@@ -24,14 +24,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import falling_disk_reference as reference  # noqa: E402
 
 
-def eq24(mu, rho_s=3.0, rho=1.0, g=981.0, r=0.25, L=1.0):
-    k = r / L
-    return (rho_s - rho) * g * r**2 / (4 * mu) * (
-        math.log(L / r) - 0.9157 + 1.7244 * k**2 - 1.7302 * k**4)
+def eq24(mu):
+    return reference.eq24(mu=mu)
 
 
 def records(run_dir, name):
@@ -40,6 +39,9 @@ def records(run_dir, name):
 
 
 def read(run_dir, filename):
+    import vtk  # only the field pictures need VTK's Python module
+    from vtk.util.numpy_support import vtk_to_numpy
+
     reader = vtk.vtkXMLPUnstructuredGridReader()
     reader.SetFileName(f"{run_dir}/{filename}")
     reader.Update()

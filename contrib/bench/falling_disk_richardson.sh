@@ -8,7 +8,11 @@
 # first order, which the uniform refinements of doc/ifem.md show: the error halves per
 # level), v = 2 v_fine - v_coarse.
 #
-# Usage: contrib/bench/falling_disk_richardson.sh   (IFEM=build/ifem, OUT=output/richardson)
+# Usage: contrib/bench/falling_disk_richardson.sh   (IFEM=build/ifem, OUT=output/richardson;
+#        END_TIME=0.09 and T0=0.03 the run's end and the first Aitken sample; SETS, more
+#        --set arguments for both runs, e.g. a coarser scene for a smoke test; WITHIN, a
+#        percentage: exit with status 1 unless the extrapolation is within it of the exact
+#        Stokes value, as the test falling_disk_richardson_within asserts)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -17,8 +21,12 @@ OUT=${OUT:-output/richardson}
 mkdir -p "$OUT"
 band1="(abs(x-1) < 0.6) * (abs(y-2.65) < 0.7)"
 band2="$band1 | (abs(x-1) < 0.5) * (abs(y-2.65) < 0.6)"
-common=(--set "Coupling/Kernel=fe" --set "Time/Time step=2e-4" --set "Time/End time=0.09"
+END_TIME=${END_TIME:-0.09}
+T0=${T0:-0.03}
+common=(--set "Coupling/Kernel=fe" --set "Time/Time step=2e-4" --set "Time/End time=$END_TIME"
         --set "Output/Interval=0" --set "Output/Progress interval=0")
+eval "extra=(${SETS:-})"
+common+=("${extra[@]}")
 start=$(date +%s.%N)
 "$IFEM" "$root/prm/falling_disk_stokes.prm" "${common[@]}" \
   --set "Fluid grid/Local refinement=$band1" --set "Solid grid/Initial global refinements=4" \
@@ -30,21 +38,28 @@ first=$!
 wait $first
 wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 terminal() {
-  python3 "$here/falling_disk_terminal.py" "$1/solid_quantities.csv" --t0 0.03 |
+  python3 "$here/falling_disk_terminal.py" "$1/solid_quantities.csv" --t0 "$T0" |
     sed -n 's/.*extrapolated \([0-9.e+-]*\);.*/\1/p'
 }
 v1=$(terminal "$OUT/level1")
 v2=$(terminal "$OUT/level2")
-python3 - "$v1" "$v2" "$wall" <<'PY'
-import math, sys
-v1, v2, wall = map(float, sys.argv[1:])
-r, L = 0.25, 1.0
-eq24 = 2 * 981 * r**2 / (4 * 10) * (math.log(L / r) - 0.9157 + 1.7244 * (r / L)**2
-                                    - 1.7302 * (r / L)**4)
+python3 - "$v1" "$v2" "$wall" "$here" "${WITHIN:-}" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[4])
+within = float(sys.argv[5]) if sys.argv[5] else None
+import falling_disk_reference as reference
+v1, v2, wall = map(float, sys.argv[1:4])
+eq24, exact = reference.eq24(), reference.exact_stokes()
 v = 2 * v2 - v1
 print(f"level 1: v_t = {v1:.6g}  error {v1 / eq24 - 1:+.3%}")
 print(f"level 2: v_t = {v2:.6g}  error {v2 / eq24 - 1:+.3%}")
 print(f"Richardson 2 v2 - v1 = {v:.6g}  error {v / eq24 - 1:+.3%} against Eq. 24 ({eq24:.6g});"
-      f" {v / (eq24 / 1.00077) - 1:+.3%} against the exact Stokes value (Eq. 24 / 1.00077)")
+      f" {v / exact - 1:+.3%} against the exact Stokes value ({exact:.6g},"
+      f" {reference.EXACT_OVER_EQ24} x Eq. 24)")
 print(f"wall time (both runs, side by side on 2 cores): {wall:.1f} s")
+if within is not None:
+    error = 100 * (v / exact - 1)
+    inside = abs(error) <= within
+    print(f"within {within} % of the exact Stokes value: {'yes' if inside else 'no'}")
+    sys.exit(0 if inside else 1)
 PY

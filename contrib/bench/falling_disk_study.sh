@@ -1,5 +1,6 @@
 #!/bin/bash
-# Error against run time for falling_disk_stokes.prm (mu = 10, Eq. 24 = 1.75234 cm/s).
+# Error against run time for falling_disk_stokes.prm (mu = 10, Eq. 24 = 1.75234 cm/s; the
+# references: falling_disk_reference.py).
 #
 # Usage: contrib/bench/falling_disk_study.sh [CASES_FILE]
 #
@@ -7,7 +8,8 @@
 # Without a file, the cases below. For each case the script runs ifem (IFEM=build/ifem by
 # default), extrapolates the terminal velocity with falling_disk_terminal.py and prints
 # one table row: label, fluid DoFs, steps, terminal velocity, error against Eq. 24, wall
-# time. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study).
+# time. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study). T0
+# (default 0.05) is the first sample of the terminal-velocity extrapolation.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -44,7 +46,7 @@ while IFS= read -r line; do
     wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
     dofs=$(sed -n 's/^Fluid: [0-9]* cells, \([0-9]*\) DoFs.*/\1/p' "$dir.log")
     steps=$(($(wc -l < "$dir/solid_quantities.csv") - 2))
-    res=$(python3 "$here/falling_disk_terminal.py" "$dir/solid_quantities.csv")
+    res=$(python3 "$here/falling_disk_terminal.py" "$dir/solid_quantities.csv" --t0 "${T0:-0.05}")
     v=$(echo "$res" | sed -n 's/.*extrapolated \([0-9.e+-]*\);.*/\1/p')
     err=$(echo "$res" | sed -n 's/^relative error: .*extrapolated \([0-9.%+-]*\).*/\1/p')
     printf "%-32s %8s %6s %10s %9s %7.1fs\n" "$label" "$dofs" "$steps" "$v" "$err" "$wall" | tee -a "$OUT/study.txt"

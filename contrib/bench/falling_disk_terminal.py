@@ -8,32 +8,23 @@ exponentially (the flow across the channel develops on the viscous time W^2 rho 
 The script takes the samples with t >= t0 whose centre is 2 <= y <= 3 (at least one
 channel width from the end walls), and extrapolates v(t) = v_inf + A q^t by Aitken's
 delta-squared rule on three equally spaced samples (the last one and two earlier ones).
-It prints the last velocity, the extrapolated one, Eq. 24 and the relative errors.
-
-Eq. 24 (Clift et al. 1978, the paper's reference):
-  u_t = (rho_s - rho) g r^2 / (4 mu) (ln(L/r) - 0.9157 + 1.7244 (r/L)^2 - 1.7302 (r/L)^4)
+It prints the last velocity, the extrapolated one, Eq. 24 and the relative errors, and
+(for r / L = 1/4) the error against the exact Stokes value; both references come from
+falling_disk_reference.py.
 """
 import argparse
 import csv
-import math
+import os
 import sys
 
-
-def eq24(rho_s, rho, g, r, mu, L):
-    k = r / L
-    bracket = math.log(L / r) - 0.9157 + 1.7244 * k**2 - 1.7302 * k**4
-    return (rho_s - rho) * g * r**2 / (4 * mu) * bracket
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import falling_disk_reference as reference  # noqa: E402
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("csv")
-    p.add_argument("--mu", type=float, default=10.0)
-    p.add_argument("--rho-s", type=float, default=3.0)
-    p.add_argument("--rho", type=float, default=1.0)
-    p.add_argument("--g", type=float, default=981.0)
-    p.add_argument("--r", type=float, default=0.25)
-    p.add_argument("--L", type=float, default=1.0, help="half the channel width")
+    reference.add_arguments(p)
     p.add_argument("--t0", type=float, default=0.05)
     a = p.parse_args()
 
@@ -49,11 +40,14 @@ def main():
     v0, v1, v2 = (-r["centroid_vy"] for r in (first, mid, last))
     denominator = v2 - 2 * v1 + v0
     v_inf = v2 - (v2 - v1) ** 2 / denominator if abs(denominator) > 1e-14 * abs(v2) else v2
-    ref = eq24(a.rho_s, a.rho, a.g, a.r, a.mu, a.L)
+    ref = reference.eq24(**reference.arguments_of(a))
     print(f"samples t = {first['time']:.4g}, {mid['time']:.4g}, {last['time']:.4g}: "
           f"v = {v0:.6g}, {v1:.6g}, {v2:.6g}")
     print(f"terminal velocity: last {v2:.6g}, extrapolated {v_inf:.6g}; Eq. 24 {ref:.6g}")
     print(f"relative error: last {v2 / ref - 1:+.4%}, extrapolated {v_inf / ref - 1:+.4%}")
+    if abs(a.r / a.L - 0.25) < 1e-12:
+        exact = reference.exact_stokes(**reference.arguments_of(a))
+        print(f"against the exact Stokes value {exact:.6g}: extrapolated {v_inf / exact - 1:+.4%}")
     print(f"Re = rho u d / mu = {a.rho * v_inf * 2 * a.r / a.mu:.4g}")
 
 

@@ -217,26 +217,31 @@ def figure(path, runs, results):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     ratios = sorted({r["rho_s"] for r in results})
+    # the rows shown: solid refinement 3 and fluid 16 x 16 when the map has them (the main
+    # part), otherwise the first row's spacings (a map of other rows, e.g. the smoke test's)
+    spacing = (3, 16) if any((r["refinement"], r["fluid"]) == (3, 16) for r in results) \
+        else (results[0]["refinement"], results[0]["fluid"])
     fig, axes = plt.subplots(len(ratios), 2, figsize=(10, 2.6 * len(ratios)), sharex=True,
                              sharey=True, squeeze=False)
     for i, ratio in enumerate(ratios):
         for j, scheme in enumerate(["explicit", "semi-implicit"]):
             ax = axes[i][j]
             for r in runs:
-                if r["rho_s"] != ratio or r["scheme"] != scheme or r["fluid"] != 16:
+                if r["rho_s"] != ratio or r["scheme"] != scheme or r["fluid"] != spacing[1]:
                     continue
                 marker = "o" if r["stable"] else "x"
                 color = "tab:green" if r["stable"] else "tab:red"
                 size = 10 + 8 * (r["refinement"] - 2)
                 ax.scatter(r["E"], r["dt"], marker=marker, c=color, s=size)
             pred = sorted((r["E"], r["predicted"]) for r in results
-                          if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == (3, 16))
+                          if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == spacing)
             ax.plot([p[0] for p in pred], [p[1] for p in pred], "k--", lw=1,
                     label="predicted explicit bound")
-            ax.set_xscale("log")
-            ax.set_yscale("log")
+            if ax.has_data():
+                ax.set_xscale("log")
+                ax.set_yscale("log")
             excess = [r["excess_density"] for r in results
-                      if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == (3, 16)]
+                      if r["rho_s"] == ratio and (r["refinement"], r["fluid"]) == spacing]
             ax.set_title("%s, rho_s/rho = %g%s" % (
                 scheme, ratio, " (rho_e/rho = %.3g)" % excess[0] if excess else ""), fontsize=9)
             if i == len(ratios) - 1:
@@ -245,9 +250,9 @@ def figure(path, runs, results):
                 ax.set_ylabel("dt")
             if i == 0 and j == 0:
                 ax.legend(fontsize=7)
-    fig.suptitle("IFEM stability map (prm/stability_cavity.prm, fluid 16 x 16, %s): "
-                 "o stable, x unstable; marker size: solid refinement" % FLUID_TIME_SCHEME[0],
-                 fontsize=10)
+    fig.suptitle("IFEM stability map (prm/stability_cavity.prm, fluid %d x %d, %s): "
+                 "o stable, x unstable; marker size: solid refinement"
+                 % (spacing[1], spacing[1], FLUID_TIME_SCHEME[0]), fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 

@@ -9,6 +9,8 @@
 #              the spacings
 #   bdf2       the explicit coupling with BDF2 in the fluid: E = 1e5, 1e7 at 1, 1/2, ...,
 #              1/32 times the predicted bound (how many steps until the run fails)
+#   smoke      one explicit run at the predicted bound (E = 1e5, rho_s/rho = 1.1, solid
+#              refinement 2, fluid 8 x 8): that the study runs (the bench smoke test)
 # Each part writes OUT/<part>/{runs.csv,bounds.csv,bounds.md,stability_map.png} and prints
 # its table and wall time.
 #
@@ -45,6 +47,7 @@ for part in $parts; do
     excess_be) map excess_be --schemes=explicit --rows="$(spacings 1.5 2 2.25 2.5)" ;;
     bdf2) map bdf2 --schemes=explicit --fluid-time-scheme=bdf2 --rows="$elastic_rows" \
             --ladder=1,0.5,0.25,0.125,0.0625,0.03125 ;;
+    smoke) map smoke --schemes=explicit --rows="1e5:1.1:2:8" --ladder=1 ;;
     *) echo "unknown part $part" >&2; exit 1 ;;
   esac
 done

@@ -5,9 +5,12 @@
 #include <deal.II/particles/data_out.h>
 
 #include <ifem/base/collective.h>
+#include <ifem/base/owned_cell_boxes.h>
 #include <ifem/base/input_error.h>
 #include <ifem/coupling/coupling_operator.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -31,15 +34,9 @@ namespace ifem
       , particles(dof_handler.get_triangulation(), mapping, 2 * dim)
     {
       kernel->check_nodes(nodes);
-      const auto local_boxes = GridTools::compute_mesh_predicate_bounding_box(
-        dof_handler.get_triangulation(),
-        std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
-          [](const auto &cell) { return cell->is_locally_owned(); }),
-        std::min(1u, dof_handler.get_triangulation().n_global_levels() - 1),
-        true,
-        16);
-      global_boxes          = Utilities::MPI::all_gather(communicator, local_boxes);
-      const IndexSet &owned = dof_handler.locally_owned_dofs();
+      const auto local_boxes = owned_cell_boxes(dof_handler.get_triangulation());
+      global_boxes           = Utilities::MPI::all_gather(communicator, local_boxes);
+      const IndexSet &owned  = dof_handler.locally_owned_dofs();
       ghosted.reinit(owned, nodes.relevant_dofs(), communicator);
       writable.reinit(owned, nodes.relevant_dofs(), communicator, true);
     }
@@ -162,6 +159,15 @@ namespace ifem
               error = e.what();
               break;
             }
+          // a node at the very edge of the support has phi = 0 up to round-off: it is no
+          // weight (so that Phi's pattern does not depend on round-off in positions)
+          const auto row_begin = entries.begin() + row_offsets.back();
+          entries.erase(std::remove_if(row_begin,
+                                       entries.end(),
+                                       [](const auto &e) {
+                                         return std::abs(e.second) < 1e-14;
+                                       }),
+                        entries.end());
           row_ids.push_back(point.id);
           row_offsets.push_back(entries.size());
         }

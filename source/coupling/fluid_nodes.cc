@@ -9,6 +9,7 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <ifem/base/owned_cell_boxes.h>
 #include <ifem/coupling/fluid_nodes.h>
 
 #include <map>
@@ -120,13 +121,7 @@ namespace ifem
       // it owns inside the (expanded) bounding boxes of the others
       if (Utilities::MPI::n_mpi_processes(comm) > 1)
         {
-          const auto local_boxes = GridTools::compute_mesh_predicate_bounding_box(
-            dof_handler.get_triangulation(),
-            std::function<bool(const typename Triangulation<dim>::active_cell_iterator &)>(
-              [](const auto &cell) { return cell->is_locally_owned(); }),
-            std::min(1u, dof_handler.get_triangulation().n_global_levels() - 1),
-            true,
-            16);
+          const auto local_boxes = owned_cell_boxes(dof_handler.get_triangulation());
           std::vector<BoundingBox<dim>> reach_boxes;
           for (const auto &box : local_boxes)
             reach_boxes.push_back(expanded(box, 1.25 * max_reach));

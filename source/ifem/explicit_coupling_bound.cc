@@ -10,6 +10,53 @@
 namespace ifem
 {
   template <int dim>
+  Vector<double>
+  excess_masses(const solid::LagrangianSolid<dim> &solid,
+                const Vector<double>              &lumped_mass,
+                const double                       rho)
+  {
+    const double   excess = 1. - rho / solid.density();
+    Vector<double> excess_mass(dim * solid.n_nodes());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        excess_mass[dim * n + c] = excess * lumped_mass[solid.node_dofs(n)[c]];
+    return excess_mass;
+  }
+
+
+
+  template <int dim>
+  SolidOperator
+  solid_mode_operator(const solid::LagrangianSolid<dim> &solid,
+                      const Vector<double>              &lumped_mass,
+                      const double                       rho,
+                      const double                       mass_weight,
+                      const double                       stiffness_weight,
+                      const SparseMatrix<double>        &stiffness)
+  {
+    Vector<double> mass = excess_masses(solid, lumped_mass, rho);
+    for (auto &m : mass)
+      m = mass_weight * std::max(m, 0.);
+    // the solid DoF of each entry dim I + c
+    std::vector<types::global_dof_index> dof(mass.size());
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        dof[dim * n + c] = solid.node_dofs(n)[c];
+    const double factor = stiffness_weight;
+    return [mass, dof, factor, &stiffness](const Vector<double> &x, Vector<double> &Gx) {
+      Vector<double> x_dofs(stiffness.n()), Kx(stiffness.m());
+      for (unsigned int i = 0; i < x.size(); ++i)
+        x_dofs[dof[i]] = x[i];
+      stiffness.vmult(Kx, x_dofs);
+      Gx.reinit(x.size());
+      for (unsigned int i = 0; i < x.size(); ++i)
+        Gx[i] = mass[i] * x[i] + factor * Kx[dof[i]];
+    };
+  }
+
+
+
+  template <int dim>
   ExplicitCouplingBound
   estimate_explicit_coupling_bound(const fluid::NavierStokes<dim>        &fluid,
                                    const double                           fluid_spacing,
@@ -19,13 +66,11 @@ namespace ifem
                                    const coupling::CouplingOperator<dim> &coupling,
                                    const TrilinosWrappers::MPI::Vector   &boundary_marks,
                                    const double                           half_width,
-                                   const double                           elastic_constant,
-                                   const double                           excess_density_limit)
+                                   const double                           elastic_constant)
   {
     ExplicitCouplingBound bound;
-    bound.fluid_spacing        = fluid_spacing;
-    bound.half_width           = half_width;
-    bound.excess_density_limit = excess_density_limit;
+    bound.fluid_spacing = fluid_spacing;
+    bound.half_width    = half_width;
 
     // the elastic bound
     const double M = solid.get_material().p_wave_modulus();
@@ -34,12 +79,8 @@ namespace ifem
 
     // the spread excess mass, per unit volume: divided by the coupling's node weights
     // V_J = integral of N_J, at this rank's nodes off the boundary
-    const double   excess = 1. - rho / solid.density();
-    Vector<double> excess_mass(dim * solid.n_nodes());
-    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
-      for (unsigned int c = 0; c < dim; ++c)
-        excess_mass[dim * n + c] = excess * lumped_mass[solid.node_dofs(n)[c]];
-    const IndexSet               &owned = fluid.locally_owned_dofs_set();
+    const Vector<double>          excess_mass = excess_masses(solid, lumped_mass, rho);
+    const IndexSet               &owned       = fluid.locally_owned_dofs_set();
     TrilinosWrappers::MPI::Vector spread(owned, boundary_marks.get_mpi_communicator());
     coupling.spread(excess_mass, spread);
     const auto &nodes = coupling.get_nodes();
@@ -59,6 +100,24 @@ namespace ifem
 
 
 
+  template Vector<double>
+  excess_masses(const solid::LagrangianSolid<2> &, const Vector<double> &, const double);
+  template Vector<double>
+  excess_masses(const solid::LagrangianSolid<3> &, const Vector<double> &, const double);
+  template SolidOperator
+  solid_mode_operator(const solid::LagrangianSolid<2> &,
+                      const Vector<double> &,
+                      const double,
+                      const double,
+                      const double,
+                      const SparseMatrix<double> &);
+  template SolidOperator
+  solid_mode_operator(const solid::LagrangianSolid<3> &,
+                      const Vector<double> &,
+                      const double,
+                      const double,
+                      const double,
+                      const SparseMatrix<double> &);
   template ExplicitCouplingBound
   estimate_explicit_coupling_bound<2>(const fluid::NavierStokes<2> &,
                                       const double,
@@ -67,7 +126,6 @@ namespace ifem
                                       const Vector<double> &,
                                       const coupling::CouplingOperator<2> &,
                                       const TrilinosWrappers::MPI::Vector &,
-                                      const double,
                                       const double,
                                       const double);
   template ExplicitCouplingBound
@@ -78,7 +136,6 @@ namespace ifem
                                       const Vector<double> &,
                                       const coupling::CouplingOperator<3> &,
                                       const TrilinosWrappers::MPI::Vector &,
-                                      const double,
                                       const double,
                                       const double);
 } // namespace ifem

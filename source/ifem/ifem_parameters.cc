@@ -99,20 +99,17 @@ namespace ifem
         "solid's p-wave modulus. Calibrated with backward Euler in the fluid on the "
         "stability map of doc/stability.md (measured / predicted 1.0 ... 1.4).");
       prm.declare_entry(
-        "Backward Euler excess density limit",
-        "1.6",
+        "Sign-flip eigenvalue limit",
+        "1",
         Patterns::Double(0),
-        "The explicit coupling is unstable at every time step when the solid's spread "
-        "excess mass per unit volume, rho_e = sum_I phi_J(x_I) (1 - rho/rho_s) m_I / V_J, "
-        "exceeds this many times rho at a fluid node (about rho_s - rho inside a solid "
-        "thicker than the kernel, less in a thinner one): the limit with backward Euler in "
-        "the fluid (doc/stability.md: disks and leaflets are stable up to 1.62-1.68 and "
-        "unstable from 1.63-1.87).");
-      prm.declare_entry("BDF2 excess density limit",
-                        "2.75",
-                        Patterns::Double(0),
-                        "The same with BDF2 in the fluid (doc/stability.md: the disk is "
-                        "stable at 2.61, unstable at 2.93).");
+        "The explicit coupling is unstable at the given time step when the largest "
+        "eigenvalue lambda of Phi^T G Phi w = lambda (c rho M + dt mu A / 2) w, on "
+        "divergence-free fluid velocities w, exceeds this limit: G = M_e + dt^2 K / 4 (the "
+        "solid's excess masses (1 - rho/rho_s) m_I and tangent stiffness, at its points), "
+        "M and A the fluid's mass matrix and Laplacian, c = 1 with backward Euler and 2 with "
+        "BDF2. At lambda = 1 the fluid's step has the root z = -1 (a mode that flips sign "
+        "every step). Theory gives 1; the stability map agrees to within 1 % "
+        "(doc/stability.md, contrib/bench/excess_inertia_check.py).");
       prm.declare_entry(
         "Time step choice",
         "given",
@@ -128,16 +125,19 @@ namespace ifem
         "Allow unstable time step",
         "false",
         Patterns::Bool(),
-        "false: with the explicit coupling, a time step above the estimated bound or an "
-        "excess density above its limit is an input error. true: the start-up report only "
-        "warns, and the run goes on (for studies of the instability).");
+        "false: with the explicit coupling, a sign-flip eigenvalue above its limit or a "
+        "time step above the tethers' bound is an input error. true: the start-up report "
+        "only warns, and the run goes on (for studies of the instability).");
       prm.declare_entry("Check power identity",
                         "false",
                         Patterns::Bool(),
                         "Every step, compute the power the solid gives, sum_I F_I . v_I, and "
-                        "the power the fluid receives, b . v (b the spread force), and write "
-                        "both to the CSV series (they agree to round-off: spreading is the "
-                        "transpose of interpolation).");
+                        "the power the fluid receives, b . v (b the spread force as the "
+                        "fluid's equations take it: without the shares of nodes of "
+                        "prescribed velocity), and write both to the CSV series; and the "
+                        "momentum, sum_I F_I against sum_J b_J. Both agree to round-off when "
+                        "no kernel reaches a node of prescribed velocity (spreading is the "
+                        "transpose of interpolation; the kernels reproduce constants).");
     }
     prm.leave_subsection();
   }
@@ -167,13 +167,11 @@ namespace ifem
       tether_frequency                   = prm.get_double("Tether frequency");
       tether_damping_ratio               = prm.get_double("Tether damping ratio");
       time_step_bound_constant           = prm.get_double("Time step bound constant");
-      excess_density_limit_backward_euler =
-        prm.get_double("Backward Euler excess density limit");
-      excess_density_limit_bdf2 = prm.get_double("BDF2 excess density limit");
-      time_step_from_bound      = prm.get("Time step choice") == "from bound";
-      time_step_safety_factor   = prm.get_double("Time step safety factor");
-      allow_unstable_time_step  = prm.get_bool("Allow unstable time step");
-      check_power_identity      = prm.get_bool("Check power identity");
+      sign_flip_limit                    = prm.get_double("Sign-flip eigenvalue limit");
+      time_step_from_bound               = prm.get("Time step choice") == "from bound";
+      time_step_safety_factor            = prm.get_double("Time step safety factor");
+      allow_unstable_time_step           = prm.get_bool("Allow unstable time step");
+      check_power_identity               = prm.get_bool("Check power identity");
     }
     prm.leave_subsection();
   }

@@ -7,6 +7,7 @@
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/explicit_coupling_bound.h>
+#include <ifem/ifem/sign_flip_eigenvalue.h>
 #include <ifem/ifem/fluid_setup.h>
 #include <ifem/ifem/ifem_scene.h>
 #include <ifem/ifem/ifem_solver.h>
@@ -210,9 +211,15 @@ namespace ifem
             << ", zeta = " << parameters.tether_damping_ratio << ": " << bound.tether;
       out << "); dt = " << dt << (parameters.time_step_from_bound ? " (from the bound)" : "")
           << "\n";
-      out << "  explicit-coupling excess density: max rho_e / rho = " << std::setprecision(3)
-          << bound.excess_density_ratio << ", limit " << bound.excess_density_limit
-          << (bdf2 ? " (bdf2)" : " (backward Euler)") << "\n";
+      out << "  explicit-coupling sign-flip eigenvalue: lambda = " << std::setprecision(3)
+          << bound.sign_flip.ratio << " at this dt, limit " << bound.sign_flip_limit
+          << " (Phi^T (M_e + dt^2 K/4) Phi w = lambda (" << (bdf2 ? 2 : 1)
+          << " rho M + dt mu A/2) w, " << (bdf2 ? "bdf2" : "backward Euler")
+          << "); spread excess density max rho_e / rho = " << bound.excess_density_ratio
+          << "\n";
+      if (!bound.sign_flip_stable())
+        out << "    its parts: excess inertia alone (G = M_e) " << bound.sign_flip_inertia.ratio
+            << ", elasticity alone (G = dt^2 K/4) " << bound.sign_flip_elastic.ratio << "\n";
       const bool semi_implicit = parameters.scheme == IFEMParameters::Scheme::semi_implicit;
       if (semi_implicit)
         {
@@ -233,22 +240,35 @@ namespace ifem
       else
         {
           out << "  coupling scheme: explicit\n";
-          if (dt > bound.time_step())
-            out << "  WARNING: the time step is " << std::setprecision(3)
-                << dt / bound.time_step()
-                << " times the estimated bound: the explicit coupling may be unstable\n";
-          if (!bound.excess_density_stable())
-            out << "  WARNING: the excess density is above its limit: the explicit coupling "
-                   "is unstable at every time step\n";
+          if (!bound.sign_flip_stable())
+            out << "  WARNING: the sign-flip eigenvalue is above its limit: the explicit "
+                   "coupling is unstable at this time step\n";
+          if (dt > bound.tether)
+            out << "  WARNING: the time step is " << std::setprecision(3) << dt / bound.tether
+                << " times the tethers' bound: the tethers are unstable\n";
+          else if (dt > bound.elastic && bound.sign_flip_stable())
+            out << "  note: the time step is " << std::setprecision(3) << dt / bound.elastic
+                << " times the elastic formula's bound, but the sign-flip eigenvalue (what "
+                   "the guard judges by) is below its limit\n";
           if (bdf2)
             {
-              // |z| = 1 + 0.75 (omega dt)^2 per step for an undamped mode, omega = 2 / bound
-              const double growth = 0.75 * 4 * dt / (bound.elastic * bound.elastic);
+              // |z| = 1 + 0.75 (omega dt)^2 per step for an undamped mode, omega = 2 / bound;
+              // the fluid's viscosity damps a mode of the kernel's width (a h_f) at about
+              // mu / rho (pi / (a h_f))^2
+              const double growth  = 0.75 * 4 * dt / (bound.elastic * bound.elastic);
+              const double width   = bound.half_width * bound.fluid_spacing;
+              const double damping = physics.fluid_viscosity / physics.fluid_density *
+                                     (numbers::PI / width) * (numbers::PI / width);
               out << "  note: with bdf2 in the fluid the explicit coupling lets undamped "
-                     "elastic modes grow at up to "
-                  << std::setprecision(3) << growth << " per unit time (" << growth * duration
-                  << " e-folds over the run) unless the fluid's viscosity damps them; "
-                     "backward Euler has no such growth (doc/stability.md)\n";
+                     "elastic modes grow, here at up to "
+                  << std::setprecision(3) << growth << " per unit time; the fluid's viscosity "
+                  << "damps modes of the kernel's width at about " << damping;
+              if (damping > growth)
+                out << ", faster: no growth expected (doc/stability.md)\n";
+              else
+                out << ": they may grow by up to " << (growth - damping) * duration
+                    << " e-folds over the run (backward Euler has no such growth; "
+                       "doc/stability.md)\n";
             }
         }
       if (!physics.gravity.empty())
@@ -341,10 +361,7 @@ namespace ifem
                                        coupling,
                                        marks,
                                        fe_kernel ? 0.5 * (k_f + 1) : 0.5 * support,
-                                       ifem_parameters.time_step_bound_constant,
-                                       bdf2 ?
-                                         ifem_parameters.excess_density_limit_bdf2 :
-                                         ifem_parameters.excess_density_limit_backward_euler);
+                                       ifem_parameters.time_step_bound_constant);
     if (!physics.tethered_nodes.empty())
       {
         const double omega = ifem_parameters.tether_frequency;
@@ -361,6 +378,32 @@ namespace ifem
                      "IFEM/Time step choice: the estimated bound is not a finite positive "
                      "time step here (the solid has no stiffness and no tethers); set "
                      "Time/Time step and Time step choice = given");
+    {
+      // the sign-flip eigenvalue at dt, with the tangent stiffness of the initial state
+      TimerOutput::Scope   scope(timer, "ifem: sign-flip eigenvalue");
+      SparseMatrix<double> stiffness;
+      Vector<double>       internal_force;
+      solid.tangent_stiffness(solid.displacement, stiffness, internal_force);
+      const SignFlipEigenvalue<dim> sign_flip(fluid,
+                                              coupling,
+                                              fluid_parameters.density,
+                                              fluid_parameters.viscosity,
+                                              dt,
+                                              bdf2,
+                                              fluid_parameters.direct_solver_package);
+      const double                  rho = fluid_parameters.density;
+      const auto                   &m   = solver.lumped_mass();
+      bound.sign_flip =
+        sign_flip.largest(solid_mode_operator(solid, m, rho, 1, dt * dt / 4, stiffness));
+      bound.sign_flip_limit = ifem_parameters.sign_flip_limit;
+      if (!bound.sign_flip_stable())
+        {
+          bound.sign_flip_inertia =
+            sign_flip.largest(solid_mode_operator(solid, m, rho, 1, 0, stiffness));
+          bound.sign_flip_elastic =
+            sign_flip.largest(solid_mode_operator(solid, m, rho, 0, dt * dt / 4, stiffness));
+        }
+    }
     report_coupling(pcout,
                     h_f,
                     h_s,
@@ -377,23 +420,31 @@ namespace ifem
                     scene.end_time - scene.start_time);
     if (explicit_coupling && !ifem_parameters.allow_unstable_time_step)
       {
-        std::ostringstream density, step;
-        density << "Solid material/Density: the solid's spread excess density is "
-                << std::setprecision(3) << bound.excess_density_ratio
-                << " times the fluid's, above the explicit coupling's limit "
-                << bound.excess_density_limit
-                << (bdf2 ? " (IFEM/BDF2 excess density limit)" :
-                           " (IFEM/Backward Euler excess density limit)")
-                << ": the explicit coupling is unstable at "
-                   "every time step (doc/stability.md). Use IFEM/Coupling scheme = "
-                   "semi-implicit, or IFEM/Allow unstable time step = true to run anyway";
-        IFEM_CHECK_INPUT(bound.excess_density_stable(), density.str());
+        std::ostringstream flip, step;
+        const bool         inertia = bound.sign_flip_inertia.ratio >= bound.sign_flip_limit;
+        flip << (inertia ? "Solid material/Density" : "Time/Time step")
+             << ": the explicit coupling is unstable at dt = " << std::setprecision(3) << dt
+             << ": the sign-flip eigenvalue lambda = " << bound.sign_flip.ratio
+             << " is above IFEM/Sign-flip eigenvalue limit = " << bound.sign_flip_limit
+             << " (the start-up report's line; doc/stability.md). ";
+        if (inertia)
+          flip << "The solid's excess inertia alone gives " << bound.sign_flip_inertia.ratio
+               << ": a smaller time step does not cure that (the fluid's viscosity damps it "
+                  "less). Use IFEM/Coupling scheme = semi-implicit";
+        else
+          flip << "Its parts: excess inertia " << bound.sign_flip_inertia.ratio
+               << ", elasticity " << bound.sign_flip_elastic.ratio
+               << ". Use a smaller time step (IFEM/Time step choice = from bound takes "
+               << bound.elastic * ifem_parameters.time_step_safety_factor
+               << "), or IFEM/Coupling scheme = semi-implicit";
+        flip << ", or IFEM/Allow unstable time step = true to run anyway";
+        IFEM_CHECK_INPUT(bound.sign_flip_stable(), flip.str());
         step << "Time/Time step: dt = " << std::setprecision(3) << dt
-             << " is above the explicit coupling's estimated bound " << bound.time_step()
-             << " (the start-up report's line; doc/stability.md). Use a smaller step, "
-                "IFEM/Time step choice = from bound, IFEM/Coupling scheme = semi-implicit, "
+             << " is above the bound of the solid's tethers " << bound.tether
+             << " (2 / omega (sqrt(1 + zeta^2) - zeta); IFEM/Tether frequency). Use a smaller "
+                "step, IFEM/Coupling scheme = semi-implicit, "
                 "or IFEM/Allow unstable time step = true to run anyway";
-        IFEM_CHECK_INPUT(dt <= bound.time_step(), step.str());
+        IFEM_CHECK_INPUT(dt <= bound.tether, step.str());
       }
 
     const SolidQuantities<dim> quantities(solid,
@@ -537,7 +588,7 @@ namespace ifem
         write_output();
       }
     quantities.print(pcout, qoi);
-    double max_power_mismatch = 0;
+    double max_power_mismatch = 0, max_momentum_mismatch = 0;
     try
       {
         for (unsigned int step = first_step; step <= n_steps; ++step)
@@ -553,6 +604,10 @@ namespace ifem
                 max_power_mismatch =
                   std::max(max_power_mismatch,
                            std::abs(p_s - p_f) / std::max(std::abs(p_s), 1e-300));
+                const auto [m_s, m_f] = solver.momentum();
+                max_momentum_mismatch =
+                  std::max(max_momentum_mismatch,
+                           (m_s - m_f).norm() / std::max(m_s.norm(), 1e-300));
               }
             if (scene.progress_interval &&
                 (step % scene.progress_interval == 0 || step == n_steps))
@@ -600,9 +655,11 @@ namespace ifem
               << " records each), solid_quantities.csv\n";
       }
     if (ifem_parameters.check_power_identity)
-      pcout << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = "
-            << std::scientific << std::setprecision(1) << max_power_mismatch
-            << std::defaultfloat << "\n";
+      pcout
+        << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = " << std::scientific
+        << std::setprecision(1) << max_power_mismatch << " (b as the fluid receives it)\n"
+        << "  momentum identity: max |sum_J b_J - sum_I F_I| / |sum_I F_I| over the steps = "
+        << max_momentum_mismatch << std::defaultfloat << "\n";
     if (ifem_parameters.scheme == IFEMParameters::Scheme::semi_implicit &&
         options.print_timing) // the counts depend on the machine's timing
       {

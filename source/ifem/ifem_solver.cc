@@ -257,6 +257,36 @@ namespace ifem
 
   template <int dim>
   void
+  IFEMSolver<dim>::evaluate_identities()
+  {
+    // b as the fluid's equations receive it
+    if (received_force.size() != spread_force.size())
+      received_force.reinit(spread_force.locally_owned_elements(),
+                            spread_force.get_mpi_communicator());
+    received_force = 0;
+    fluid.add_condensed(spread_force, 1., received_force);
+    received_force.compress(VectorOperation::add);
+    last_power = {force_at_points * velocity_at_points, received_force * owned_solution};
+
+    Tensor<1, dim> solid_sum, fluid_sum;
+    for (unsigned int i = 0; i < force_at_points.size(); ++i)
+      solid_sum[i % dim] += force_at_points[i];
+    const auto     &nodes = coupling.get_nodes();
+    const IndexSet &owned = received_force.locally_owned_elements();
+    for (unsigned int J = 0; J < nodes.size(); ++J)
+      if (owned.is_element(nodes.dofs[J][0]))
+        for (unsigned int c = 0; c < dim; ++c)
+          fluid_sum[c] += received_force[nodes.dofs[J][c]];
+    const MPI_Comm comm = spread_force.get_mpi_communicator();
+    for (unsigned int c = 0; c < dim; ++c)
+      fluid_sum[c] = Utilities::MPI::sum(fluid_sum[c], comm);
+    last_momentum = {solid_sum, fluid_sum};
+  }
+
+
+
+  template <int dim>
+  void
   IFEMSolver<dim>::advance(const double dt)
   {
     if (immersed_operator)
@@ -292,7 +322,7 @@ namespace ifem
             // F . (Phi v^{n+1}) and (Phi^T F) . v^{n+1}, before the particles move
             spread_force = 0;
             coupling.spread(force_at_points, spread_force);
-            last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
+            evaluate_identities();
           }
         update_positions(dt);
         // the next step's tangent: it finds an inverted element now
@@ -320,7 +350,7 @@ namespace ifem
         interpolate_velocity();
         if (parameters.check_power_identity)
           // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
-          last_power = {force_at_points * velocity_at_points, spread_force * owned_solution};
+          evaluate_identities();
         update_positions(dt);
         // step (2) of the next step: it finds an inverted element now
         compute_interaction_force(dt);
@@ -379,12 +409,12 @@ namespace ifem
   void
   IFEMSolver<dim>::save(io::CheckpointData &data) const
   {
-    const State state = get_state();
+    const State state                 = get_state();
     data.arrays["ifem/fluid present"] = io::gather(state.fluid.present);
     data.arrays["ifem/fluid old"]     = io::gather(state.fluid.old);
     data.arrays["ifem/fluid clock"]   = {state.fluid.time,
-                                       state.fluid.last_dt,
-                                       double(state.fluid.n_steps)};
+                                         state.fluid.last_dt,
+                                         double(state.fluid.n_steps)};
     data.arrays["ifem/displacement"]  = io::to_std(state.displacement);
     data.arrays["ifem/velocity"]      = io::to_std(state.velocity);
     data.arrays["ifem/old velocity"]  = io::to_std(state.old_velocity);
@@ -397,7 +427,7 @@ namespace ifem
   void
   IFEMSolver<dim>::load(const io::CheckpointData &data)
   {
-    State state = get_state(); // for the vectors' layout
+    State       state   = get_state(); // for the vectors' layout
     const auto &present = data.array("ifem/fluid present");
     const auto &old     = data.array("ifem/fluid old");
     IFEM_CHECK_INPUT(present.size() == state.fluid.present.size() &&
@@ -408,14 +438,14 @@ namespace ifem
                        std::to_string(state.fluid.present.size()) + " here)");
     io::scatter(present, state.fluid.present);
     io::scatter(old, state.fluid.old);
-    const auto &clock     = data.array("ifem/fluid clock");
-    state.fluid.time      = clock[0];
-    state.fluid.last_dt   = clock[1];
-    state.fluid.n_steps   = static_cast<unsigned int>(clock[2]);
-    state.displacement    = io::from_std(data.array("ifem/displacement"));
-    state.velocity        = io::from_std(data.array("ifem/velocity"));
-    state.old_velocity    = io::from_std(data.array("ifem/old velocity"));
-    state.force           = io::from_std(data.array("ifem/force"));
+    const auto &clock   = data.array("ifem/fluid clock");
+    state.fluid.time    = clock[0];
+    state.fluid.last_dt = clock[1];
+    state.fluid.n_steps = static_cast<unsigned int>(clock[2]);
+    state.displacement  = io::from_std(data.array("ifem/displacement"));
+    state.velocity      = io::from_std(data.array("ifem/velocity"));
+    state.old_velocity  = io::from_std(data.array("ifem/old velocity"));
+    state.force         = io::from_std(data.array("ifem/force"));
     set_state(state);
   }
 

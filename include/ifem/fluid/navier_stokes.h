@@ -124,13 +124,13 @@ namespace ifem
       /** What the solves with an added operator cost since it was set. */
       struct AddedOperatorStatistics
       {
-        unsigned int solves         = 0;
-        unsigned int iterations     = 0; ///< GMRES iterations, all solves
-        unsigned int max_iterations = 0; ///< of one solve
-        unsigned int factorisations = 0;
-        std::size_t  nonzeros       = 0; ///< of the last factorised matrix J + L
-        unsigned int capacitance_solves  = 0; ///< exact solves with J's factorisation
-        unsigned int capacitance_columns = 0; ///< columns of J^{-1} they computed
+        unsigned int solves                  = 0;
+        unsigned int iterations              = 0; ///< GMRES iterations, all solves
+        unsigned int max_iterations          = 0; ///< of one solve
+        unsigned int factorisations          = 0;
+        std::size_t  nonzeros                = 0; ///< of the last factorised matrix J + L
+        unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
+        unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
         unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
       };
@@ -263,6 +263,27 @@ namespace ifem
         return pin_pressure;
       }
 
+      /**
+       * Adds @p factor times @p b (owned entries) condensed like the cell terms to @p dst: a
+       * hanging node's share goes to its masters, a Dirichlet DoF's is dropped. This is what a
+       * nodal force (set_nodal_force()) contributes to the equations. @p dst needs a
+       * compress(add) afterwards (masters may be owned by another rank).
+       */
+      void
+      add_condensed(const TrilinosWrappers::MPI::Vector &b,
+                    const double                         factor,
+                    TrilinosWrappers::MPI::Vector       &dst) const;
+
+      /**
+       * The constraints of a velocity-pressure update: hanging nodes, homogeneous Dirichlet
+       * values, and the pinned pressure DoF when the pressure is fixed only up to a constant.
+       */
+      const AffineConstraints<double> &
+      homogeneous_constraints() const
+      {
+        return zero_constraints;
+      }
+
     private:
       /** What the residual and the Jacobian contain in one step. */
       struct StepForm
@@ -286,15 +307,6 @@ namespace ifem
                 const bool        assemble_matrix,
                 const CellFilter &filter,
                 const CellAction &action) const;
-      /**
-       * Adds @p factor times @p b (owned entries) condensed like the cell terms to @p dst: a
-       * hanging node's share goes to its masters, a Dirichlet DoF's is dropped. @p dst needs
-       * a compress(add) afterwards (masters may be owned by another rank).
-       */
-      void
-      add_condensed(const TrilinosWrappers::MPI::Vector &b,
-                    const double                         factor,
-                    TrilinosWrappers::MPI::Vector       &dst) const;
       /** dst += the condensed added operator applied to src (constraints applied first). */
       void
       apply_added_operator(TrilinosWrappers::MPI::Vector       &dst,
@@ -306,9 +318,11 @@ namespace ifem
        */
       void
       make_system_sparsity(
-        TrilinosWrappers::SparsityPattern                                &sparsity,
+        TrilinosWrappers::SparsityPattern                                 &sparsity,
         const std::function<bool(const unsigned int, const unsigned int)> &couples =
-          [](const unsigned int c, const unsigned int d) { return c != dim || d != dim; }) const;
+          [](const unsigned int c, const unsigned int d) {
+            return c != dim || d != dim;
+          }) const;
       /** Assembles J + L (the current system matrix and added operator) and factorises it. */
       void
       factorise_with_added_operator();
@@ -384,7 +398,7 @@ namespace ifem
       StepForm     last_form; ///< for boundary_force()
       std::unique_ptr<FunctionParser<dim>> body_force;
 
-      TrilinosWrappers::MPI::Vector normalised_solution; ///< ghosted, pressure mean 0
+      TrilinosWrappers::MPI::Vector        normalised_solution;   ///< ghosted, pressure mean 0
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
 
       const AddedOperator                            *added_operator = nullptr;
@@ -393,17 +407,17 @@ namespace ifem
       TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
       std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
       std::unique_ptr<SolverControl>                  coupled_control;
-      bool coupled_factorisation_stale = true; ///< renew before the next solve
+      bool coupled_factorisation_stale = true;        ///< renew before the next solve
       std::unique_ptr<CapacitanceSolver> capacitance; ///< for a constant J
-      double       factorisation_time             = 0; ///< wall time of the last one
-      double       extra_iteration_time           = 0; ///< spent on iterations since
-      unsigned int iterations_after_factorisation = 0; ///< of the first solve after it
-      double       iteration_time_estimate        = 0; ///< of one GMRES iteration
+      double                             factorisation_time = 0; ///< wall time of the last one
+      double       extra_iteration_time                     = 0; ///< spent on iterations since
+      unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
+      double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
       bool         last_stale_solve_failed        = false; ///< the next one factorises first
       /** Owned work vectors of the added operator. */
       mutable std::array<TrilinosWrappers::MPI::Vector, 4> added_work;
-      mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
-      mutable Vector<float>                           subdomain_indicator;
+      mutable std::unique_ptr<DataPostprocessor<dim>>      vorticity_postprocessor;
+      mutable Vector<float>                                subdomain_indicator;
 
       /** Where pressure_at() found a point (the mesh is fixed, so this is done once). */
       struct PointLocation
@@ -418,7 +432,7 @@ namespace ifem
       /** What boundary_force() needs of a boundary, found on its first call. */
       struct BoundaryForceData
       {
-        bool                                                    initialised = false;
+        bool                                                         initialised = false;
         std::array<std::unordered_set<types::global_dof_index>, dim> dofs; ///< per component
         std::set<unsigned int> cells; ///< active_cell_index of owned cells holding them
       };

@@ -38,9 +38,8 @@ namespace ifem
     double tether_damping_ratio = 1;
     /** C of the explicit coupling's bound dt < C (a/2)^2 h_f sqrt(rho / M). */
     double time_step_bound_constant = 1.6;
-    /** The explicit coupling's limit of the spread excess density / rho, per fluid scheme. */
-    double excess_density_limit_backward_euler = 1.6;
-    double excess_density_limit_bdf2           = 2.75;
+    /** The explicit coupling's limit of the sign-flip eigenvalue (SignFlipEigenvalue). */
+    double sign_flip_limit = 1;
     /** Take dt = safety factor * bound instead of Time/Time step. */
     bool   time_step_from_bound    = false;
     double time_step_safety_factor = 0.5;

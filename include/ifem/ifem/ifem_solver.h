@@ -108,8 +108,10 @@ namespace ifem
 
     /**
      * The power of the last step's coupling: sum_I F_I . v_I (what the solid gives) and
-     * b . v (what the fluid receives, b the spread force); computed when
-     * IFEM/Check power identity is set, otherwise zeros.
+     * b . v^{n+1} with b the spread force as the fluid's equations receive it (condensed:
+     * a hanging node's share moved to its masters, the share of a DoF with prescribed
+     * velocity dropped); computed when IFEM/Check power identity is set, otherwise zeros.
+     * The two agree when no kernel reaches a node of prescribed nonzero velocity.
      */
     std::pair<double, double>
     power() const
@@ -117,14 +119,26 @@ namespace ifem
       return last_power;
     }
 
+    /**
+     * The momentum of the last step's coupling: per component c, sum_I F_I,c (what the
+     * solid gives) and sum_J b_J,c over the received (condensed) spread force; they agree
+     * when no kernel reaches a node of prescribed velocity (the kernels reproduce
+     * constants). Computed with power().
+     */
+    std::pair<Tensor<1, dim>, Tensor<1, dim>>
+    momentum() const
+    {
+      return last_momentum;
+    }
+
     /** Everything a step starts from (for undoing a step, or a restart). */
     struct State
     {
       typename fluid::NavierStokes<dim>::State fluid;
-      Vector<double>                            displacement;
-      Vector<double>                            velocity;
-      Vector<double>                            old_velocity;
-      Vector<double>                            force; ///< F_I of the next step, per DoF
+      Vector<double>                           displacement;
+      Vector<double>                           velocity;
+      Vector<double>                           old_velocity;
+      Vector<double>                           force; ///< F_I of the next step, per DoF
     };
     State
     get_state() const;
@@ -182,14 +196,20 @@ namespace ifem
     const Physics                    physics;
     TimerOutput                     &timer;
 
-    Vector<double> mass;                ///< lumped, per DoF
-    Vector<double> old_velocity;        ///< v^{n-1}, per DoF
-    Vector<double> force;               ///< F_I, per DoF
-    Vector<double> force_at_points;     ///< F_I, per point
-    Vector<double> velocity_at_points;  ///< v_I, per point
-    TrilinosWrappers::MPI::Vector spread_force;   ///< b, owned fluid vector
-    TrilinosWrappers::MPI::Vector owned_solution; ///< v^{n+1} without ghosts
-    std::pair<double, double>     last_power = {0, 0};
+    Vector<double>                            mass;               ///< lumped, per DoF
+    Vector<double>                            old_velocity;       ///< v^{n-1}, per DoF
+    Vector<double>                            force;              ///< F_I, per DoF
+    Vector<double>                            force_at_points;    ///< F_I, per point
+    Vector<double>                            velocity_at_points; ///< v_I, per point
+    TrilinosWrappers::MPI::Vector             spread_force;       ///< b, owned fluid vector
+    TrilinosWrappers::MPI::Vector             owned_solution;     ///< v^{n+1} without ghosts
+    TrilinosWrappers::MPI::Vector             received_force; ///< b condensed (the identities)
+    std::pair<double, double>                 last_power = {0, 0};
+    std::pair<Tensor<1, dim>, Tensor<1, dim>> last_momentum;
+
+    /** last_power and last_momentum of F at the points and v^{n+1} (owned_solution). */
+    void
+    evaluate_identities();
 
     // the semi-implicit coupling
     std::unique_ptr<ImmersedSolidOperator<dim>> immersed_operator;
