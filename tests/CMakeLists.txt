@@ -228,8 +228,9 @@ ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)
 # compared to 1e-4; the step, the cell and the exit status are asserted exactly.
 ifem_add_prm_test(NAME stability_cavity_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME stability_cavity_heavy_stops EXIT 2 ABS 1e-10 REL 1e-4)
-# the explicit coupling's start-up guard (doc/stability.md): a time step above the bound
-# and an excess density above its limit are refused; the solver chooses dt from the bound
+# the explicit coupling's start-up guard (doc/stability.md): a sign-flip eigenvalue above
+# 1 is refused, naming the time step (elasticity) or the density (excess inertia); the
+# solver chooses dt from the elastic formula
 ifem_add_prm_test(NAME stability_time_step_above_bound EXIT 1)
 ifem_add_prm_test(NAME stability_excess_density_refused EXIT 1)
 ifem_add_prm_test(NAME stability_time_step_from_bound ABS 1e-10 REL 1e-6)

@@ -8,7 +8,9 @@
 # Without a file, the cases below. For each case the script runs ifem (IFEM=build/ifem by
 # default), extrapolates the terminal velocity with falling_disk_terminal.py and prints
 # one table row: label, fluid DoFs, steps, terminal velocity, error against Eq. 24, wall
-# time. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study). T0
+# time. Two default cases are unstable by the start-up guard (doc/ifem.md: the FE kernel on
+# L0, sign-flip eigenvalue 1.04, and with a Q2 disk, 1.02) and run with it overridden, as
+# measured. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study). T0
 # (default 0.05) is the first sample of the terminal-velocity extrapolation.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,10 +22,10 @@ mkdir -p "$OUT"
 default_cases() {
   cat <<'CASES'
 L0 rkpm a=2 Q1 | --set "Coupling/Kernel=rkpm"
-L0 fe Q1 | --set "Coupling/Kernel=fe"
+L0 fe Q1 (weakly unstable) | --set "Coupling/Kernel=fe" --set "IFEM/Allow unstable time step=true"
 L0 peskin Q1 (square cells) | --set "Coupling/Kernel=peskin" --set "Fluid grid/Arguments=40, 100 : 0, 0 : 2, 5 : true"
 L0 rkpm a=2 Q2 disk | --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=2"
-L0 fe Q2 disk | --set "Coupling/Kernel=fe" --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=2"
+L0 fe Q2 disk (unstable) | --set "Coupling/Kernel=fe" --set "Solid/Degree=2" --set "Solid grid/Initial global refinements=2" --set "IFEM/Allow unstable time step=true"
 L1 rkpm a=2 Q1 | --set "Fluid grid/Initial global refinements=1" --set "Solid grid/Initial global refinements=4"
 L1 fe Q1 | --set "Coupling/Kernel=fe" --set "Fluid grid/Initial global refinements=1" --set "Solid grid/Initial global refinements=4"
 L0 rkpm dt=5e-5 | --set "Time/Time step=5e-5"

@@ -17,8 +17,9 @@ Where the outcomes come from (each case says which):
   leaflet  doc/stability.md section 3: prm/leaflet.prm with the explicit coupling, backward
            Euler in the fluid, dt half the elastic bound (from bound)
   ifem.md  doc/ifem.md, the Stokes falling disk's table (runs to t = 0.15 or 0.09)
-  issue22  the FE-kernel falling disk at mu = 10 (stable, doc/ifem.md) and mu = 2 (an element
-           inverts within 20 steps at dt = 1e-4 and 2e-4)
+  issue22  the FE-kernel falling disk at mu = 2 (an element inverts within 20 steps at
+           dt = 1e-4 and 2e-4); at mu = 10 (doc/ifem.md: stable to t = 0.15) it is weakly
+           unstable in a run to t = 0.5 (the ifem.md case marked so)
   default  prm/default.prm (the paper's disk), which runs to its end
   bracket  (with --brackets) the map's elastic bound: each row whose runs were stable at some
            time steps and unstable at others, at the largest stable and the smallest
@@ -96,7 +97,9 @@ def cases():
     stokes = prm("falling_disk_stokes.prm")
     for label, sets, stable in [
             ("Stokes disk L0 rkpm", {}, 1),
-            ("Stokes disk L0 fe", {"Coupling/Kernel": "fe"}, 1),
+            # issue 5 ran it stably to t = 0.15; run to t = 0.5 its x velocity grows from
+            # round-off (2e-16 at t = 0.15) to 9e-4, by 0.8 % per step: weakly unstable
+            ("Stokes disk L0 fe (run to t = 0.5)", {"Coupling/Kernel": "fe"}, 0),
             ("Stokes disk L0 peskin", {"Coupling/Kernel": "peskin",
                                        "Fluid grid/Arguments": "40, 100 : 0, 0 : 2, 5 : true"}, 1),
             ("Stokes disk L0 rkpm Q2 disk", {"Solid/Degree": 2,
@@ -122,7 +125,7 @@ def cases():
                                                     "Fluid grid/Local refinement": BAND2,
                                                     "Solid grid/Initial global refinements": 3}, 0)]:
         out.append((label, "ifem.md", stokes, sets, stable))
-    for mu, dt, stable in [(10, 1e-4, 1), (2, 1e-4, 0), (2, 2e-4, 0)]:
+    for mu, dt, stable in [(2, 1e-4, 0), (2, 2e-4, 0)]:
         out.append((f"Stokes disk L0 fe mu {mu} dt {dt}", "issue22", stokes,
                     {"Coupling/Kernel": "fe", "Fluid/Viscosity": mu, "Time/Time step": dt},
                     stable))
