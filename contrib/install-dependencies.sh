@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ifem needs, and only those that are missing.
 # Idempotent: a second run does nothing but check. Run as root (or with sudo).
-# With --plots also what the figure scripts of contrib/bench need (matplotlib, VTK's
-# Python module; run those scripts with /usr/bin/python3).
+# With --bench also matplotlib (the bench scripts' smoke tests of the test suite draw
+# their figures); with --plots also VTK's Python module for the field pictures (run the
+# figure scripts with /usr/bin/python3).
 set -euo pipefail
 
 packages=(
@@ -20,6 +21,9 @@ packages=(
   # start threads under MPI
   libopenblas0-serial
 )
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(python3-matplotlib)
+fi
 if [ "${1:-}" = "--plots" ]; then
   packages+=(python3-matplotlib python3-vtk9)
 fi

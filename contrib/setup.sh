@@ -2,7 +2,8 @@
 # Installs what is missing, then configures and builds ifem (Release) in ./build.
 # Usage: bash contrib/setup.sh [--tests] [extra cmake arguments]
 #   --tests  also builds ifem_debug (against deal.II's debug library, assertions on), with
-#            which ctest runs the fast tests a second time.
+#            which ctest runs the fast tests a second time, and installs matplotlib for the
+#            bench scripts' smoke tests.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 debug_tests=OFF
@@ -10,7 +11,7 @@ if [ "${1:-}" = "--tests" ]; then
   debug_tests=ON
   shift
 fi
-bash "$here/contrib/install-dependencies.sh"
+bash "$here/contrib/install-dependencies.sh" $([ $debug_tests = ON ] && echo --bench)
 echo "setup: configuring (cmake)"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DIFEM_DEBUG_TESTS=$debug_tests "$@" \
   > "$here/build.log" 2>&1 || { cat "$here/build.log"; exit 1; }

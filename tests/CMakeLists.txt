@@ -179,6 +179,8 @@ ifem_add_prm_test(NAME csm3_short REL 1e-6)
 ifem_add_prm_test(NAME csm3_short NPROC 2 REL 1e-6)
 # --- solid: bad input (exit 1) and an inverted element (exit 2, last good state written)
 ifem_add_prm_test(NAME bad_solid_poisson_half EXIT 1 DEBUG)
+# duplicated solid points (a mesh file with unmerged vertices) are refused (exit 1)
+ifem_add_prm_test(NAME bad_solid_duplicate_points EXIT 1)
 ifem_add_prm_test(NAME solid_inverted_stops EXIT 2 DEBUG)
 # --- coupling: kernels on fixed meshes (reproduction, Peskin sums, adjointness, rates,
 # errors); error figures printed with 1 digit and compared with ABS 1e-12 (each must stay
@@ -225,7 +227,7 @@ ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)
 # cleanly. The stopped run's figures (velocity, J) come from an instability that grows by
 # a factor ~ 4 per step (alternating in sign) for 13 steps: round-off of ~ 1e-12 in the
 # first fluid solves (it depends on the BLAS) is amplified ~ 7e7 times, so they are
-# compared to 1e-4; the step, the cell and the exit status are asserted exactly.
+# compared to 1e-4; the step and the exit status are asserted exactly.
 ifem_add_prm_test(NAME stability_cavity_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME stability_cavity_heavy_stops EXIT 2 ABS 1e-10 REL 1e-4)
 # the explicit coupling's start-up guard (doc/stability.md): a sign-flip eigenvalue above

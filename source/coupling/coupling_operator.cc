@@ -271,7 +271,44 @@ namespace ifem
 
 
 
+    template <int dim>
+    std::optional<std::pair<unsigned int, unsigned int>>
+    find_coincident_points(const std::vector<Point<dim>> &points,
+                           const double                   relative_tolerance)
+    {
+      if (points.size() < 2)
+        return {};
+      std::vector<unsigned int> order(points.size());
+      for (unsigned int i = 0; i < order.size(); ++i)
+        order[i] = i;
+      std::sort(order.begin(), order.end(), [&](const unsigned int a, const unsigned int b) {
+        for (unsigned int d = 0; d < dim; ++d)
+          if (points[a][d] != points[b][d])
+            return points[a][d] < points[b][d];
+        return a < b;
+      });
+      Point<dim> lower = points[0], upper = points[0];
+      for (const auto &p : points)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] = std::min(lower[d], p[d]);
+            upper[d] = std::max(upper[d], p[d]);
+          }
+      const double tolerance = relative_tolerance * lower.distance(upper);
+      for (unsigned int k = 1; k < order.size(); ++k)
+        if (points[order[k - 1]].distance(points[order[k]]) <= tolerance)
+          return std::make_pair(std::min(order[k - 1], order[k]),
+                                std::max(order[k - 1], order[k]));
+      return {};
+    }
+
+
+
     template class CouplingOperator<2>;
     template class CouplingOperator<3>;
+    template std::optional<std::pair<unsigned int, unsigned int>>
+    find_coincident_points(const std::vector<Point<2>> &, const double);
+    template std::optional<std::pair<unsigned int, unsigned int>>
+    find_coincident_points(const std::vector<Point<3>> &, const double);
   } // namespace coupling
 } // namespace ifem

@@ -57,6 +57,15 @@ namespace ifem
                           "none: Stokes; newton: fully implicit; oseen: linearised about the "
                           "extrapolated velocity; imex: explicit, extrapolated, so that the "
                           "matrix is constant and its factorisation is reused every step.");
+        prm.declare_entry(
+          "IMEX CFL limit",
+          "1",
+          Patterns::Double(0),
+          "With Convection = imex the run stops (exit status 2, the last good "
+          "state written) when a step's CFL number max |v| dt k / h (k the "
+          "velocity degree, h the cell's smallest vertex distance) exceeds this "
+          "limit and grew by more than 10 % in the step: an instability, which "
+          "would end in NaN a few steps later (doc/fluid.md). 0: no check.");
         prm.declare_entry("Nonlinear tolerance",
                           "1e-10",
                           Patterns::Double(0, 1),
@@ -123,6 +132,7 @@ namespace ifem
                                c == "newton" ? Convection::newton :
                                c == "oseen"  ? Convection::oseen :
                                                Convection::imex;
+        imex_cfl_limit       = prm.get_double("IMEX CFL limit");
         if (time_scheme == TimeScheme::steady && convection != Convection::none)
           convection = Convection::newton; // the steady equations are solved by Newton
 

@@ -17,7 +17,9 @@
 #include <ifem/fluid/navier_stokes.h>
 
 #include <cmath>
+#include <iomanip>
 #include <set>
+#include <sstream>
 #include <unordered_set>
 
 namespace ifem
@@ -696,7 +698,7 @@ namespace ifem
     template <int dim>
     void
     NavierStokes<dim>::make_system_sparsity(
-      TrilinosWrappers::SparsityPattern                              &sparsity,
+      TrilinosWrappers::SparsityPattern                                 &sparsity,
       const std::function<bool(const unsigned int, const unsigned int)> &couples) const
     {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
@@ -718,7 +720,7 @@ namespace ifem
     NavierStokes<dim>::factorise_with_added_operator()
     {
       TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
-      Timer clock;
+      Timer              clock;
       coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
       // the blocks' rows may be owned by another rank: the pattern and the matrix take them
       // on the rows this rank can see
@@ -745,7 +747,8 @@ namespace ifem
       coupled_control = std::make_unique<SolverControl>(1, 0);
       coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
         *coupled_control,
-        TrilinosWrappers::SolverDirect::AdditionalData(false, parameters.direct_solver_package));
+        TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                       parameters.direct_solver_package));
       coupled_solver->initialize(coupled_matrix);
       coupled_factorisation_stale = false;
       factorisation_time          = clock.wall_time();
@@ -780,9 +783,9 @@ namespace ifem
       // The tolerance is relative to the size of the equations, ||(J + L) x|| at the step's
       // start iterate, not to the right-hand side, which tends to zero as the flow settles
       // (the extrapolated start is then almost the solution)
-      VectorType &x     = added_work[2];
-      VectorType &lhs   = added_work[3];
-      x                 = evaluation_point;
+      VectorType &x   = added_work[2];
+      VectorType &lhs = added_work[3];
+      x               = evaluation_point;
       op(lhs, x);
       const double tolerance =
         added_solve.relative_tolerance * std::max(lhs.l2_norm(), rhs.l2_norm());
@@ -800,8 +803,9 @@ namespace ifem
                                            iterations_after_factorisation + 1 +
                                              3 * factorisation_time / iteration_time_estimate);
           SolverControl           control(limit, tolerance);
-          SolverGMRES<VectorType> gmres(
-            control, SolverGMRES<VectorType>::AdditionalData(limit + 2, true));
+          SolverGMRES<VectorType> gmres(control,
+                                        SolverGMRES<VectorType>::AdditionalData(limit + 2,
+                                                                                true));
           update = 0;
           try
             {
@@ -820,9 +824,10 @@ namespace ifem
                 throw RunAborted(
                   "fluid: GMRES on the system with the added operator (the semi-implicit "
                   "coupling) did not converge in " +
-                  std::to_string(e.last_step) + " iterations with a fresh factorisation "
-                  "(residual " + std::to_string(e.last_residual) + ") at t = " +
-                  std::to_string(current_time));
+                  std::to_string(e.last_step) +
+                  " iterations with a fresh factorisation "
+                  "(residual " +
+                  std::to_string(e.last_residual) + ") at t = " + std::to_string(current_time));
               // the factorisation is too old: renew it and try once more
               factorise_with_added_operator();
               fresh                   = true;
@@ -876,6 +881,8 @@ namespace ifem
       current_time     = state.time;
       last_dt          = state.last_dt;
       n_steps_taken    = state.n_steps;
+      // the CFL number of the state's last step (the growth check of advance())
+      last_cfl = last_dt > 0 ? cfl_of(present_solution, last_dt) : 0;
       boundary_conditions.set_time(current_time);
       make_constraints();
       accept_solution();
@@ -1240,6 +1247,25 @@ namespace ifem
       form.use_history       = true;
       const unsigned int its = newton(form, false);
       check_finite(evaluation_point, new_time);
+      if (parameters.convection == Convection::imex && parameters.imex_cfl_limit > 0)
+        {
+          // above the limit and growing by more than 10 % in a step: the growth of an
+          // instability (a stable run at a large CFL number, which viscosity allows, keeps
+          // it steady)
+          const double cfl = cfl_of(evaluation_point, dt);
+          if (n_steps_taken > 0 && cfl > parameters.imex_cfl_limit && cfl > 1.1 * last_cfl)
+            {
+              std::ostringstream message;
+              message << "fluid: the CFL number grew from " << std::setprecision(3) << last_cfl
+                      << " to " << cfl << " in the step to t = " << new_time
+                      << ", above Fluid/IMEX CFL limit = " << parameters.imex_cfl_limit
+                      << ": the run is unstable (the explicit IMEX convection, or the "
+                         "coupling of an immersed solid). Use a smaller time step or "
+                         "Fluid/Convection = oseen";
+              throw RunAborted(message.str());
+            }
+          last_cfl = cfl;
+        }
 
       old_solution     = present_solution;
       present_solution = evaluation_point;
@@ -1313,6 +1339,16 @@ namespace ifem
     double
     NavierStokes<dim>::cfl_number(const double dt) const
     {
+      return cfl_of(present_solution, dt);
+    }
+
+
+
+    template <int dim>
+    double
+    NavierStokes<dim>::cfl_of(const TrilinosWrappers::MPI::Vector &ghosted,
+                              const double                         dt) const
+    {
       const QGauss<dim>           quadrature(2);
       FEValues<dim>               fe_values(mapping, fe, quadrature, update_values);
       std::vector<Tensor<1, dim>> v(quadrature.size());
@@ -1321,7 +1357,7 @@ namespace ifem
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
-            fe_values[FEValuesExtractors::Vector(0)].get_function_values(present_solution, v);
+            fe_values[FEValuesExtractors::Vector(0)].get_function_values(ghosted, v);
             double vmax = 0;
             for (const auto &vq : v)
               vmax = std::max(vmax, vq.norm());

@@ -64,6 +64,15 @@ namespace ifem
     {
       TimerOutput::Scope scope(timer, "ifem: set-up");
       mass = solid.lumped_mass();
+      if (const auto pair = coupling::find_coincident_points(current_points()))
+        {
+          std::ostringstream message;
+          message << "Solid grid: solid points " << pair->first << " and " << pair->second
+                  << " (the solid's nodes) coincide at (" << current_points()[pair->first]
+                  << "): a point given twice doubles both its interpolated velocity and its "
+                     "spread force. Merge the mesh's duplicated vertices";
+          throw InputError(message.str());
+        }
       try
         {
           coupling.reinit(current_points());

@@ -14,6 +14,7 @@
 #include <ifem/io/output_series.h>
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -158,5 +159,18 @@ namespace ifem
       mutable TrilinosWrappers::MPI::Vector ghosted;  ///< reads the nodes' velocities
       mutable TrilinosWrappers::MPI::Vector writable; ///< collects the spread forces
     };
+
+    /**
+     * Two of @p points that coincide (closer than @p relative_tolerance times the diameter
+     * of their bounding box), if any: a solid point given twice has its velocity
+     * interpolated twice and its force spread twice, so it doubles both (e.g. a mesh file
+     * with duplicated vertices). An empty optional when all points are distinct. Finds every
+     * pair of exactly equal points and nearly equal ones that sort next to each other
+     * lexicographically.
+     */
+    template <int dim>
+    std::optional<std::pair<unsigned int, unsigned int>>
+    find_coincident_points(const std::vector<Point<dim>> &points,
+                           const double                   relative_tolerance = 1e-10);
   } // namespace coupling
 } // namespace ifem

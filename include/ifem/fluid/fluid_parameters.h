@@ -61,8 +61,9 @@ namespace ifem
       double       grad_div        = 0.0;
       std::string  body_force;       ///< per unit volume, one expression per component, ';'
       std::string  initial_velocity; ///< one expression per component, ';'; empty: rest
-      TimeScheme   time_scheme = TimeScheme::bdf2;
-      Convection   convection  = Convection::imex;
+      TimeScheme   time_scheme    = TimeScheme::bdf2;
+      Convection   convection     = Convection::imex;
+      double       imex_cfl_limit = 1; ///< stop an IMEX step above it (0: no check)
 
       double       nonlinear_tolerance          = 1e-10;
       double       nonlinear_relative_tolerance = 1e-12;

@@ -295,6 +295,9 @@ namespace ifem
 
       void
       make_constraints();
+      /** The CFL number of the ghosted solution @p ghosted at the time step @p dt. */
+      double
+      cfl_of(const TrilinosWrappers::MPI::Vector &ghosted, const double dt) const;
       /**
        * The one cell loop of the discrete equations: for each locally owned cell with
        * filter(cell), the cell residual (as -R) and, if @p assemble_matrix, the Jacobian
@@ -389,6 +392,7 @@ namespace ifem
       std::unique_ptr<SolverControl> direct_control;
 
       double       current_time           = 0;
+      double       last_cfl               = 0; ///< of the last IMEX step
       double       last_dt                = 0;
       unsigned int n_steps_taken          = 0;
       double       last_residual_norm     = 0;

@@ -1,7 +1,10 @@
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <ifem/base/input_error.h>
 #include <ifem/solid/materials/hooke.h>
 #include <ifem/solid/materials/law_material.templates.h>
+
+#include <sstream>
 
 namespace ifem
 {
@@ -18,11 +21,12 @@ namespace ifem
       Tensor<2, 3, Number>
       polar_rotation(const Tensor<2, 3, Number> &F)
       {
-        Tensor<2, 3, Number> R = F;
+        Tensor<2, 3, Number> R      = F;
+        double               change = 0;
         for (unsigned int it = 0; it < 50; ++it)
           {
-            const Tensor<2, 3, Number> next   = 0.5 * (R + transpose(invert(R)));
-            double                     change = 0;
+            const Tensor<2, 3, Number> next = 0.5 * (R + transpose(invert(R)));
+            change                          = 0;
             for (unsigned int i = 0; i < 3; ++i)
               for (unsigned int j = 0; j < 3; ++j)
                 change =
@@ -31,6 +35,18 @@ namespace ifem
             R = next;
             if (change < 1e-15)
               break;
+          }
+        // quadratic convergence reaches round-off in a few steps for det F > 0; what has
+        // not converged in 50 is a (nearly) inverted or degenerate F
+        if (!(change < 1e-12))
+          {
+            std::ostringstream message;
+            message << "solid: the polar decomposition F = R U (Hooke) did not converge in 50 "
+                       "iterations (last change "
+                    << change
+                    << ", det F = " << Sacado::ScalarValue<Number>::eval(determinant(F))
+                    << "): the element is inverted or degenerate";
+            throw RunAborted(message.str());
           }
         return R;
       }
