@@ -21,7 +21,8 @@ echo "setup: building in $here/build (progress below, full log in build.log)"
 set +e
 cmake --build "$here/build" -j "$(nproc)" 2>&1 | tee -a "$here/build.log" |
   grep --line-buffered -E '^\[ *[0-9]+%\] (Building|Linking)' |
-  sed -u -E 's|^(\[ *[0-9]+%\]) (Building CXX object\|Linking CXX [a-z ]*) .*/([^/]+)$|  \1 \2 \3|'
+  sed -u -E -e 's|^(\[ *[0-9]+%\]) Building CXX object (.*/)?CMakeFiles/([^/]+)\.dir/(.*)\.o$|  \1 \3: \4|' \
+    -e 's|^(\[ *[0-9]+%\]) Linking CXX [a-z ]* (.*)$|  \1 linking \2|'
 status=${PIPESTATUS[0]}
 set -e
 if [ "$status" -ne 0 ]; then
