@@ -359,3 +359,11 @@ ifem_add_script_test(NAME scheme_convergence LABEL coupled
     --set "Fluid grid/Arguments=20, 50 : 0, 0 : 2, 5 : true"
     --set "Solid grid/Initial global refinements=2" --expect-order 1 --tolerance 0.15
   EXPECT "expected 1.0 \\+- 0.15: yes")
+# A free, neutrally buoyant disk at the centre of a plane Couette flow translates with the
+# fluid (its centre at rest, to round-off) and rotates at half the shear rate (creeping-flow
+# theory, benchmarks.md section 7), each rim point within 1 % (couette_disk_rotation.prm says
+# why the band; measured within 0.04 %)
+ifem_add_script_test(NAME couette_disk_rotation LABEL coupled
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/couette_disk_rotation.py ${_ifem}
+    ${CMAKE_CURRENT_SOURCE_DIR}/couette_disk_rotation.prm
+  EXPECT "creeping-flow theory: yes")
