@@ -39,26 +39,43 @@ namespace
     return s.str();
   }
 
+  /** The box of every check, mapped by a curved, non-affine map: every cell is a general
+   * quadrilateral/hexahedron. */
   template <int dim>
-  void
-  check(const unsigned int degree, const std::string &model)
+  GridDescription
+  distorted_box()
   {
     GridDescription grid;
     grid.section   = "Solid grid";
     grid.generator = "subdivided_hyper_rectangle";
     grid.arguments =
       dim == 2 ? "4, 3 : 0, 0 : 1, 0.75 : false" : "3, 2, 2 : 0, 0, 0 : 1, 0.5, 0.5 : false";
-    grid.initial_refinements = 0;
-    // a curved, non-affine map of the box: every cell is a general quadrilateral/hexahedron
+    grid.initial_refinements   = 0;
     grid.vertex_transformation = dim == 2 ?
                                    "x + 0.08*sin(5*y) + 0.05*x*y; y + 0.06*sin(4*x)" :
                                    "x + 0.08*sin(5*y); y + 0.06*sin(4*z); z + 0.05*x*y";
+    return grid;
+  }
+
+  /** The material of every check: E = 1e4, nu = 0.3, rho_s = 3. */
+  solid::MaterialParameters
+  test_material(const std::string &model)
+  {
     solid::MaterialParameters material;
     material.model         = model;
     material.young_modulus = 1e4;
     material.poisson_ratio = 0.3;
     material.density       = 3;
-    solid::LagrangianSolid<dim> solid(grid, material, degree, MPI_COMM_WORLD);
+    return material;
+  }
+
+  template <int dim>
+  void
+  check(const unsigned int degree, const std::string &model)
+  {
+    const GridDescription           grid     = distorted_box<dim>();
+    const solid::MaterialParameters material = test_material(model);
+    solid::LagrangianSolid<dim>     solid(grid, material, degree, MPI_COMM_WORLD);
     std::cout << dim << "d Q" << degree << " " << model << ": " << solid.n_nodes() << " nodes"
               << std::endl;
 
@@ -184,21 +201,9 @@ namespace
   void
   check_tangent(const unsigned int degree, const std::string &model)
   {
-    GridDescription grid;
-    grid.section   = "Solid grid";
-    grid.generator = "subdivided_hyper_rectangle";
-    grid.arguments =
-      dim == 2 ? "4, 3 : 0, 0 : 1, 0.75 : false" : "3, 2, 2 : 0, 0, 0 : 1, 0.5, 0.5 : false";
-    grid.initial_refinements   = 0;
-    grid.vertex_transformation = dim == 2 ?
-                                   "x + 0.08*sin(5*y) + 0.05*x*y; y + 0.06*sin(4*x)" :
-                                   "x + 0.08*sin(5*y); y + 0.06*sin(4*z); z + 0.05*x*y";
-    solid::MaterialParameters material;
-    material.model         = model;
-    material.young_modulus = 1e4;
-    material.poisson_ratio = 0.3;
-    material.density       = 3;
-    solid::LagrangianSolid<dim> solid(grid, material, degree, MPI_COMM_WORLD);
+    const GridDescription           grid     = distorted_box<dim>();
+    const solid::MaterialParameters material = test_material(model);
+    solid::LagrangianSolid<dim>     solid(grid, material, degree, MPI_COMM_WORLD);
 
     // u: a rotation by 0.9 rad about z with a 5 % stretch and a shear that varies in space
     Vector<double> u(solid.n_dofs()), d(solid.n_dofs());
@@ -236,8 +241,6 @@ namespace
     std::cout << dim << "d Q" << degree << " " << model
               << ": tangent stiffness against central differences, relative error below 1e-6: "
               << (relative < 1e-6 ? "yes" : "no") << std::endl;
-    if (getenv("IFEM_PRINT_TANGENT_ERROR"))
-      std::cout << "  (relative error " << relative << ")" << std::endl;
   }
 } // namespace
 
