@@ -237,6 +237,7 @@ namespace ifem
         v->reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
 
       VectorType owned(locally_owned_dofs, mpi_communicator);
+      start_mismatch = mismatch_with_dirichlet_data(owned);
       current_constraints.distribute(owned);
       present_solution = owned;
       old_solution     = owned;
@@ -245,6 +246,32 @@ namespace ifem
       if (capacitance)
         capacitance->clear();
       n_steps_taken = 0;
+    }
+
+
+
+    template <int dim>
+    double
+    NavierStokes<dim>::mismatch_with_dirichlet_data(const VectorType &initial) const
+    {
+      // the Dirichlet data are the inhomogeneities of the constraints without hanging-node
+      // entries (a hanging node's line has entries; the pinned pressure is homogeneous)
+      double difference = 0, scale = 0;
+      for (const auto i : locally_owned_dofs)
+        {
+          scale = std::max(scale, std::abs(initial[i]));
+          if (current_constraints.is_constrained(i) &&
+              current_constraints.get_constraint_entries(i)->empty())
+            {
+              const double g = current_constraints.get_inhomogeneity(i);
+              scale          = std::max(scale, std::abs(g));
+              difference     = std::max(difference, std::abs(initial[i] - g));
+            }
+        }
+      difference = Utilities::MPI::max(difference, mpi_communicator);
+      scale      = Utilities::MPI::max(scale, mpi_communicator);
+      // the same function interpolated twice agrees to round-off
+      return difference > 1e-12 * scale ? difference / scale : 0.;
     }
 
 
@@ -319,6 +346,7 @@ namespace ifem
                   ExcDimensionMismatch(velocity.n_components, dim + 1));
       VectorType owned(locally_owned_dofs, mpi_communicator);
       VectorTools::interpolate(mapping, dof_handler, velocity, owned);
+      start_mismatch = mismatch_with_dirichlet_data(owned);
       current_constraints.distribute(owned);
       present_solution = owned;
       old_solution     = owned;
@@ -1211,8 +1239,10 @@ namespace ifem
         }
 
       // BDF coefficients (variable step) and the extrapolation of the same order
-      const bool bdf2 = parameters.time_scheme == TimeScheme::bdf2 && n_steps_taken > 0;
-      double     a0 = 1, a1 = -1, a2 = 0, e1 = 1, e2 = 0;
+      // BDF2 after the backward Euler start step(s) (set_impulsive_start_steps())
+      const bool bdf2 = parameters.time_scheme == TimeScheme::bdf2 &&
+                        n_steps_taken >= backward_euler_start_steps();
+      double a0 = 1, a1 = -1, a2 = 0, e1 = 1, e2 = 0;
       if (bdf2)
         {
           const double omega = dt / last_dt;

@@ -3,6 +3,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/step_agreement.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/fluid_scene.h>
 #include <ifem/ifem/fluid_setup.h>
@@ -12,6 +13,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace ifem
 {
@@ -112,7 +114,7 @@ namespace ifem
                             scene.output_name,
                             mpi_communicator,
                             scene.xdmf_output ? io::OutputSeries::Format::xdmf :
-                                                io::OutputSeries::Format::vtu);
+                                                  io::OutputSeries::Format::vtu);
     auto               write_vtu = [&](const double t) {
       if (!last_cycle || scene.output_interval == 0)
         return;
@@ -175,6 +177,10 @@ namespace ifem
               scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0);
             const unsigned int n_steps = static_cast<unsigned int>(
               std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+            // a failed step is undone on every rank together (StepAgreement)
+            StepAgreement agreement(mpi_communicator,
+                                    scene.agreement_timeout,
+                                    scene.fault_injection);
             // the fluid starts at the scene's start time
             for (unsigned int step = 1; step <= n_steps; ++step)
               {
@@ -183,8 +189,16 @@ namespace ifem
                 const double remaining = scene.end_time - fluid.time();
                 const double used_dt =
                   (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
-                const unsigned int its = fluid.advance(used_dt);
-                t                      = fluid.time();
+                unsigned int its = 0;
+                {
+                  const auto         start = fluid.get_state();
+                  std::ostringstream label;
+                  label << "the step to t = " << std::setprecision(6) << fluid.time() + used_dt;
+                  agreement.run([&]() { its = fluid.advance(used_dt); },
+                                [&]() { fluid.set_state(start); },
+                                label.str());
+                }
+                t = fluid.time();
                 record_functionals(t);
                 if (scene.progress_interval &&
                     (step % scene.progress_interval == 0 || step == n_steps))

@@ -5,6 +5,7 @@
 #include <ifem/base/parsed_function.h>
 #include <ifem/ifem/fluid_setup.h>
 
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -63,6 +64,16 @@ namespace ifem
     out << boundary_conditions.describe(ids);
     if (fluid.pressure_is_pinned())
       out << "  velocity prescribed on the whole boundary: pressure normalised to mean 0\n";
+    if (fluid.backward_euler_start_steps() > 1 &&
+        parameters.time_scheme == fluid::TimeScheme::bdf2)
+      out << "  impulsive start: the Dirichlet data at the start time differ from the "
+             "initial velocity (by up to "
+          << std::setprecision(3) << fluid.impulsive_start()
+          << " of its scale): the velocity jumps in the first step, and BDF2 takes its "
+             "first "
+          << fluid.backward_euler_start_steps()
+          << " steps with backward Euler so that its history does not reach across the "
+             "solid's response to the jump (doc/fluid.md)\n";
     return out.str();
   }
 

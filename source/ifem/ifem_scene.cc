@@ -4,6 +4,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/step_agreement.h>
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/explicit_coupling_bound.h>
@@ -300,6 +301,13 @@ namespace ifem
     fluid::NavierStokes<dim> fluid(triangulation, fluid_parameters, boundary_conditions, timer);
     fluid.setup(scene.start_time);
     apply_initial_velocity(fluid, fluid_parameters, boundary_conditions, scene.start_time);
+    // After an impulsive start the semi-implicit coupling's first step holds the solid's
+    // whole response to the jump; BDF2's history must not reach across it (doc/fluid.md:
+    // otherwise 0.5-1 % off the explicit coupling as dt -> 0 on the leaflet). The explicit
+    // coupling's first step carries the solid with the fluid (its force lags a step), a
+    // jump the pressure absorbs: BDF2 from the second step.
+    if (ifem_parameters.scheme == IFEMParameters::Scheme::semi_implicit)
+      fluid.set_impulsive_start_steps(2);
     pcout << describe_fluid(
       fluid, fluid_parameters, triangulation, boundary_conditions, "Fluid");
 
@@ -589,6 +597,10 @@ namespace ifem
       }
     quantities.print(pcout, qoi);
     double max_power_mismatch = 0, max_momentum_mismatch = 0;
+    // a failed step is undone on every rank together (or, if some ranks cannot be reached,
+    // the job is ended): StepAgreement
+    StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
+    unsigned int  last_good_step = first_step - 1;
     try
       {
         for (unsigned int step = first_step; step <= n_steps; ++step)
@@ -596,7 +608,15 @@ namespace ifem
             const double remaining = scene.end_time - solver.time();
             const double used_dt =
               (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
-            solver.advance(used_dt);
+            {
+              const auto         start = solver.get_state();
+              std::ostringstream label;
+              label << "the step to t = " << std::setprecision(6) << solver.time() + used_dt;
+              agreement.run([&]() { solver.advance(used_dt); },
+                            [&]() { solver.set_state(start); },
+                            label.str());
+            }
+            last_good_step = step;
             record();
             if (ifem_parameters.check_power_identity)
               {
@@ -638,11 +658,16 @@ namespace ifem
         // the solver went back to the state of the failed step's start
         record();
         write_output();
+        if (scene.checkpoint_interval)
+          write_checkpoint(last_good_step);
         pcout << "  run stopped after t = " << std::setprecision(6) << solver.time();
         if (scene.output_interval && !fields.empty())
           {
             pcout << "; the last good state is the last record of" << written_series(dir + "/");
           }
+        if (scene.checkpoint_interval)
+          pcout << (scene.output_interval && !fields.empty() ? " and of " : "; it is in ")
+                << checkpoint_file;
         pcout << std::endl;
         throw;
       }

@@ -310,39 +310,30 @@ namespace ifem
   void
   IFEMSolver<dim>::advance_semi_implicit(const double dt)
   {
-    const State start = get_state();
-    try
+    linearise_interaction_force(dt);
+    spread_interaction_force();
+    solve_fluid(dt);
+    interpolate_velocity();
+    {
+      TimerOutput::Scope scope(timer, "ifem: force (23a)");
+      // the step's force at the new velocity: F = F_rem - C v_s^{n+1}
+      Vector<double> remainder_at_points;
+      immersed_operator->dofs_to_points(remainder, remainder_at_points);
+      immersed_operator->vmult_points(force_at_points, velocity_at_points);
+      force_at_points.sadd(-1., 1., remainder_at_points);
+      immersed_operator->points_to_dofs(force_at_points, force);
+    }
+    if (parameters.check_power_identity)
       {
-        linearise_interaction_force(dt);
-        spread_interaction_force();
-        solve_fluid(dt);
-        interpolate_velocity();
-        {
-          TimerOutput::Scope scope(timer, "ifem: force (23a)");
-          // the step's force at the new velocity: F = F_rem - C v_s^{n+1}
-          Vector<double> remainder_at_points;
-          immersed_operator->dofs_to_points(remainder, remainder_at_points);
-          immersed_operator->vmult_points(force_at_points, velocity_at_points);
-          force_at_points.sadd(-1., 1., remainder_at_points);
-          immersed_operator->points_to_dofs(force_at_points, force);
-        }
-        if (parameters.check_power_identity)
-          {
-            // F . (Phi v^{n+1}) and (Phi^T F) . v^{n+1}, before the particles move
-            spread_force = 0;
-            coupling.spread(force_at_points, spread_force);
-            evaluate_identities();
-          }
-        update_positions(dt);
-        // the next step's tangent: it finds an inverted element now
-        linearise_solid();
-        old_velocity = solid.velocity;
+        // F . (Phi v^{n+1}) and (Phi^T F) . v^{n+1}, before the particles move
+        spread_force = 0;
+        coupling.spread(force_at_points, spread_force);
+        evaluate_identities();
       }
-    catch (const RunAborted &)
-      {
-        set_state(start);
-        throw;
-      }
+    update_positions(dt);
+    // the next step's tangent: it finds an inverted element now
+    linearise_solid();
+    old_velocity = solid.velocity;
   }
 
 
@@ -351,25 +342,16 @@ namespace ifem
   void
   IFEMSolver<dim>::advance_explicit(const double dt)
   {
-    const State start = get_state();
-    try
-      {
-        spread_interaction_force();
-        solve_fluid(dt);
-        interpolate_velocity();
-        if (parameters.check_power_identity)
-          // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
-          evaluate_identities();
-        update_positions(dt);
-        // step (2) of the next step: it finds an inverted element now
-        compute_interaction_force(dt);
-        old_velocity = solid.velocity;
-      }
-    catch (const RunAborted &)
-      {
-        set_state(start);
-        throw;
-      }
+    spread_interaction_force();
+    solve_fluid(dt);
+    interpolate_velocity();
+    if (parameters.check_power_identity)
+      // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
+      evaluate_identities();
+    update_positions(dt);
+    // step (2) of the next step: it finds an inverted element now
+    compute_interaction_force(dt);
+    old_velocity = solid.velocity;
   }
 
 
@@ -384,6 +366,8 @@ namespace ifem
     state.velocity     = solid.velocity;
     state.old_velocity = old_velocity;
     state.force        = force;
+    state.power        = last_power;
+    state.momentum     = last_momentum;
     return state;
   }
 
@@ -398,6 +382,8 @@ namespace ifem
     solid.velocity     = state.velocity;
     old_velocity       = state.old_velocity;
     force              = state.force;
+    last_power         = state.power;
+    last_momentum      = state.momentum;
     solid.time         = fluid.time();
     coupling.move(current_points());
     if (immersed_operator)

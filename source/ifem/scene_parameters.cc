@@ -87,6 +87,36 @@ namespace ifem
     }
     prm.leave_subsection();
 
+    prm.enter_subsection("Failures");
+    {
+      prm.declare_entry("Agreement timeout",
+                        "60",
+                        Patterns::Double(0),
+                        "Seconds a rank whose time step failed (a solver error, a deal.II "
+                        "assertion, bad numbers) waits for the other ranks to finish that "
+                        "step. If they all come, the step is undone on every rank, the last "
+                        "good state written and the run ends with status 2; if not (they "
+                        "wait in a collective call that the failed rank left), the failed "
+                        "rank prints its message and ends all ranks with MPI_Abort (status "
+                        "2). Longer than the longest step's wall time.");
+      prm.declare_entry("Inject failure at step",
+                        "0",
+                        Patterns::Integer(0),
+                        "For testing the failure path: the time step (counted from 1 in "
+                        "this run) in which a deal.II exception is thrown; 0: none.");
+      prm.declare_entry("Inject failure where",
+                        "end",
+                        Patterns::Selection("start|end"),
+                        "start: before the step's work, so that ranks without the failure "
+                        "wait in the step's first collective call; end: after the step's "
+                        "work (the undo is then seen in the output).");
+      prm.declare_entry("Inject failure on ranks",
+                        "all",
+                        Patterns::Anything(),
+                        "all, or a comma-separated list of MPI ranks that fail.");
+    }
+    prm.leave_subsection();
+
     prm.enter_subsection("Verification");
     {
       prm.declare_entry("Exact solution",
@@ -152,6 +182,21 @@ namespace ifem
     IFEM_CHECK_INPUT(kind == "ifem" || (checkpoint_interval == 0 && !resume),
                      "Checkpoint: only IFEM scenes (Scene/Kind = ifem) write and resume "
                      "checkpoints");
+
+    prm.enter_subsection("Failures");
+    agreement_timeout        = prm.get_double("Agreement timeout");
+    fault_injection.step     = prm.get_integer("Inject failure at step");
+    fault_injection.at_start = prm.get("Inject failure where") == "start";
+    fault_injection.ranks.clear();
+    if (prm.get("Inject failure on ranks") != "all")
+      for (const auto &r : Utilities::split_string_list(prm.get("Inject failure on ranks")))
+        {
+          IFEM_CHECK_INPUT(!r.empty() && r.find_first_not_of("0123456789") == std::string::npos,
+                           "Failures/Inject failure on ranks: '" + r +
+                             "' is not a rank number (give 'all' or a list such as 1, 3)");
+          fault_injection.ranks.push_back(std::stoul(r));
+        }
+    prm.leave_subsection();
 
     prm.enter_subsection("Verification");
     exact_solution     = prm.get("Exact solution");

@@ -1,6 +1,7 @@
 #include <deal.II/base/timer.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/step_agreement.h>
 #include <ifem/ifem/solid_scene.h>
 #include <ifem/io/csv_table.h>
 #include <ifem/io/output_series.h>
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace ifem
 {
@@ -125,6 +127,8 @@ namespace ifem
     };
 
     Vector<double> last_good; // static: the state of the last converged load step
+    // a failed step is undone on every rank together (StepAgreement)
+    StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
     try
       {
         if (!solid_parameters.dynamic)
@@ -136,10 +140,13 @@ namespace ifem
                 last_good         = solid.displacement;
                 solid.time_label  = "load factor";
                 solid.time        = load;
-                unsigned int its;
+                unsigned int its  = 0;
                 {
                   TimerOutput::Scope scope(timer, "solid: static Newton");
-                  its = solver.solve_static(load);
+                  // undone below: the displacement of the last converged load step
+                  agreement.run([&]() { its = solver.solve_static(load); },
+                                []() {},
+                                "the load step to load factor " + std::to_string(load));
                 }
                 record(load);
                 pcout << "  load step " << s << "/" << solid_parameters.load_steps
@@ -166,10 +173,22 @@ namespace ifem
               std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
             for (unsigned int step = 1; step <= n_steps; ++step)
               {
-                unsigned int its;
+                unsigned int its = 0;
                 {
-                  TimerOutput::Scope scope(timer, "solid: dynamics");
-                  its = solver.advance(dt);
+                  TimerOutput::Scope   scope(timer, "solid: dynamics");
+                  const Vector<double> u = solid.displacement, v = solid.velocity,
+                                       a  = solver.acceleration();
+                  const double       time = solid.time;
+                  std::ostringstream label;
+                  label << "the step to t = " << std::setprecision(6) << time + dt;
+                  agreement.run([&]() { its = solver.advance(dt); },
+                                [&]() {
+                                  solid.displacement = u;
+                                  solid.velocity     = v;
+                                  solver.set_acceleration(a);
+                                  solid.time = time;
+                                },
+                                label.str());
                 }
                 record(solid.time);
                 if (scene.progress_interval &&

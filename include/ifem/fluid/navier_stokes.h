@@ -83,6 +83,39 @@ namespace ifem
       set_initial_velocity(const Function<dim> &velocity);
 
       /**
+       * The largest difference, over the DoFs of prescribed velocity, between the initial
+       * velocity (zero unless set_initial_velocity() was called) and the Dirichlet data at
+       * the start time, relative to the larger of the two fields' maxima; 0 when they
+       * agree. Nonzero means an impulsive start: the velocity jumps in the first step.
+       */
+      double
+      impulsive_start() const
+      {
+        return start_mismatch;
+      }
+
+      /**
+       * After an impulsive start, BDF2 takes its first @p n steps with backward Euler
+       * (default 1, as after any start). Summed over the steps, BDF2's time derivative
+       * misses half of the velocity change of the step before its first one: harmless
+       * when that change is a pressure gradient (the jump of the fluid alone, absorbed by
+       * the pressure), not when it is the response of a dense immersed solid (the
+       * semi-implicit coupling's first step), which takes n = 2 (doc/fluid.md).
+       */
+      void
+      set_impulsive_start_steps(const unsigned int n)
+      {
+        impulsive_start_steps = n;
+      }
+
+      /** The steps BDF2 takes with backward Euler at the start of this run. */
+      unsigned int
+      backward_euler_start_steps() const
+      {
+        return start_mismatch > 0 ? impulsive_start_steps : 1;
+      }
+
+      /**
        * Solves the steady equations by Newton from a Stokes initial guess. Returns the
        * number of Newton iterations. Throws RunAborted if Newton does not converge.
        */
@@ -295,6 +328,9 @@ namespace ifem
 
       void
       make_constraints();
+      /** impulsive_start() of the owned vector @p initial, before the constraints are set. */
+      double
+      mismatch_with_dirichlet_data(const TrilinosWrappers::MPI::Vector &initial) const;
       /** The CFL number of the ghosted solution @p ghosted at the time step @p dt. */
       double
       cfl_of(const TrilinosWrappers::MPI::Vector &ghosted, const double dt) const;
@@ -395,6 +431,8 @@ namespace ifem
       double       last_cfl               = 0; ///< of the last IMEX step
       double       last_dt                = 0;
       unsigned int n_steps_taken          = 0;
+      double       start_mismatch         = 0; ///< impulsive_start()
+      unsigned int impulsive_start_steps  = 1; ///< set_impulsive_start_steps()
       double       last_residual_norm     = 0;
       double       factorised_coefficient = -1; ///< a0/dt of the matrix in the solver
       Convection   factorised_convection  = Convection::none;

@@ -31,9 +31,11 @@ namespace ifem
    *
    * advance() takes one step. It computes the force of the next step right after the
    * update, so that an inverted element or a solid node outside the fluid is found in the
-   * step that caused it; the step is then undone (fluid, solid and particles go back to
-   * the state the step started from) and RunAborted is thrown, so that the caller can
-   * write the last good state.
+   * step that caused it (RunAborted). A step that throws leaves a partial state behind:
+   * the caller undoes it with set_state() of the state get_state() gave before the step,
+   * on every rank at once (IFEMScene runs each step through a StepAgreement, so that
+   * a failure on one rank does not leave the others waiting), and then writes the last
+   * good state.
    *
    * With IFEM/Coupling scheme = semi-implicit the step is instead (doc/ifem.md)
    *
@@ -77,7 +79,10 @@ namespace ifem
     void
     initialise();
 
-    /** One step of length @p dt (steps 2-6); RunAborted leaves the state of its start. */
+    /**
+     * One step of length @p dt (steps 2-6). After an exception (RunAborted, or a solver's)
+     * the state is partial: undo the step with set_state().
+     */
     void
     advance(const double dt);
 
@@ -134,11 +139,13 @@ namespace ifem
     /** Everything a step starts from (for undoing a step, or a restart). */
     struct State
     {
-      typename fluid::NavierStokes<dim>::State fluid;
-      Vector<double>                           displacement;
-      Vector<double>                           velocity;
-      Vector<double>                           old_velocity;
-      Vector<double>                           force; ///< F_I of the next step, per DoF
+      typename fluid::NavierStokes<dim>::State  fluid;
+      Vector<double>                            displacement;
+      Vector<double>                            velocity;
+      Vector<double>                            old_velocity;
+      Vector<double>                            force;    ///< F_I of the next step, per DoF
+      std::pair<double, double>                 power;    ///< of the step that led here
+      std::pair<Tensor<1, dim>, Tensor<1, dim>> momentum; ///< of the step that led here
     };
     State
     get_state() const;

@@ -2,6 +2,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <ifem/base/step_agreement.h>
+
 #include <set>
 #include <string>
 
@@ -10,9 +12,10 @@ namespace ifem
   using namespace dealii;
 
   /**
-   * What a scene is and how it runs, in the subsections "Scene", "Time" and "Output":
-   * its dimension and kind (which modules it builds), the time interval and step, and what
-   * it writes where. The physics of each module has its own subsections.
+   * What a scene is and how it runs, in the subsections "Scene", "Time", "Output",
+   * "Checkpoint", "Failures" and "Verification": its dimension and kind (which modules it
+   * builds), the time interval and step, what it writes where, and what a failed step does. The
+   * physics of each module has its own subsections.
    */
   struct SceneParameters
   {
@@ -28,16 +31,19 @@ namespace ifem
     double end_time   = 1;
     double time_step  = 1e-2;
 
-    std::string  output_directory  = "output";
-    std::string  output_name       = "fluid";
-    unsigned int output_interval   = 10; ///< steps between VTU outputs; 0: none
-    unsigned int progress_interval = 10;
-    unsigned int subdivisions      = 0; ///< of each cell in the VTU output; 0: the degree
-    std::set<std::string> output_fields; ///< IFEM: "fluid", "solid", "particles"
+    std::string           output_directory  = "output";
+    std::string           output_name       = "fluid";
+    unsigned int          output_interval   = 10; ///< steps between VTU outputs; 0: none
+    unsigned int          progress_interval = 10;
+    unsigned int          subdivisions = 0; ///< of each cell in the VTU output; 0: the degree
+    std::set<std::string> output_fields;    ///< IFEM: "fluid", "solid", "particles"
     bool                  xdmf_output = false; ///< XDMF + HDF5 instead of VTU (not particles)
 
     unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
     bool         resume              = false; ///< from <output directory>/checkpoint.bin
+
+    double agreement_timeout = 60; ///< seconds a failed rank waits for the others
+    StepAgreement::FaultInjection fault_injection; ///< for tests of the failure path
 
     std::string  exact_solution;             ///< dim+1 expressions, empty: none
     unsigned int convergence_cycles = 1;     ///< runs on successively refined meshes

@@ -54,6 +54,13 @@ namespace ifem
         return a;
       }
 
+      /** Sets the acceleration of the current state (for undoing a step). */
+      void
+      set_acceleration(const Vector<double> &acceleration)
+      {
+        a = acceleration;
+      }
+
       /** The residual norm (relative) at the end of the last solve. */
       double
       last_residual() const
