@@ -368,6 +368,15 @@ ifem_add_script_test(NAME couette_disk_rotation LABEL coupled
     ${CMAKE_CURRENT_SOURCE_DIR}/couette_disk_rotation.prm
   EXPECT "creeping-flow theory: yes")
 
+# After an impulsive start (the leaflet's inflow switched on at t = 0) the explicit and the
+# semi-implicit coupling agree as dt -> 0 (impulsive_start_agreement.py: the coarse leaflet
+# to t = 0.004, explicit dt = 5e-6, semi-implicit 2.5e-5): the tip's u_y within 0.1 %
+# (measured 0.053 %), u_x within 3 % (1.8 %); before the fix of doc/fluid.md 1.2 % and 47 %.
+ifem_add_script_test(NAME impulsive_start_agreement LABEL coupled
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/impulsive_start_agreement.py ${_ifem}
+    ${CMAKE_CURRENT_SOURCE_DIR}/leaflet_impulsive_start.prm
+  EXPECT "agree: yes")
+
 # A failure inside a time step (a deal.II exception, injected by Failures/Inject failure
 # ...) on 2 ranks: the step undone on every rank, the last good state written, one message,
 # exit status 2, no hang (StepAgreement). The IFEM scene (failure_injection.py): the last
