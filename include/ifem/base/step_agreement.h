@@ -47,7 +47,7 @@ namespace ifem
        * Before the step's work (the other ranks then wait in its first collective call) or
        * after it (they reach the report).
        */
-      bool at_start = true;
+      bool at_start = false;
       /** The ranks that fail; empty: all. */
       std::vector<unsigned int> ranks;
     };
@@ -73,13 +73,6 @@ namespace ifem
     run(const std::function<void()> &step,
         const std::function<void()> &undo,
         const std::string           &label);
-
-    /** The number of steps run. */
-    unsigned int
-    n_steps() const
-    {
-      return steps_run;
-    }
 
   private:
     MPI_Comm       comm;
