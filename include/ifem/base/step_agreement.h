@@ -20,8 +20,8 @@ namespace ifem
    * undo it. After the step, every rank reports to the others whether its step failed
    * (one small reduction on a communicator of its own, so that it cannot match a
    * collective call of the step). Then:
-   * - if every rank comes to that report (the usual case: MUMPS and the checks of the
-   *   numbers fail on all ranks), every rank calls undo() and throws RunAborted with the
+   * - if every rank comes to that report (the usual case: the checks of the numbers are
+   *   collective, and MUMPS's error information is global), every rank calls undo() and throws RunAborted with the
    *   first failed rank's message, so that the caller writes the last good state and the
    *   application exits with status 2 on every rank;
    * - if a rank whose step failed waits for the others longer than the timeout, they are
