@@ -26,17 +26,22 @@ file(GLOB_RECURSE IFEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/io/*.cc
   ${CMAKE_SOURCE_DIR}/source/fluid/*.cc
   ${CMAKE_SOURCE_DIR}/source/solid/*.cc
+  ${CMAKE_SOURCE_DIR}/source/lac/*.cc
   ${CMAKE_SOURCE_DIR}/source/coupling/*.cc
   ${CMAKE_SOURCE_DIR}/source/ifem/*.cc)
 
-# The library; its file is libifem.so, its target name differs from the app's.
+# The application (source/app/): the command line, the scene file, the scenes.
+file(GLOB IFEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/app/*.cc)
+
+# The library (the method's modules); its file is libifem.so, its target name differs from
+# the application's.
 add_library(ifem_lib SHARED ${IFEM_SOURCES})
 set_target_properties(ifem_lib PROPERTIES OUTPUT_NAME ifem)
 target_include_directories(ifem_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(ifem_lib)
 
 # The application: `ifem scene.prm`.
-add_executable(ifem ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+add_executable(ifem ${IFEM_APP_SOURCES})
 target_link_libraries(ifem ifem_lib)
 deal_ii_setup_target(ifem)
 
@@ -53,7 +58,7 @@ if(IFEM_DEBUG_TESTS)
   set_target_properties(ifem_lib_debug PROPERTIES OUTPUT_NAME ifem.g)
   target_include_directories(ifem_lib_debug PUBLIC ${CMAKE_SOURCE_DIR}/include)
   deal_ii_setup_target(ifem_lib_debug DEBUG)
-  add_executable(ifem_debug ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+  add_executable(ifem_debug ${IFEM_APP_SOURCES})
   target_link_libraries(ifem_debug ifem_lib_debug)
   deal_ii_setup_target(ifem_debug DEBUG)
 endif()

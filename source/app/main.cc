@@ -1,9 +1,9 @@
-// The ifem application: `ifem scene.prm`. See ifem::run_application().
+// The ifem application: `ifem scene.prm`. See ifem::app::run_application().
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
-#include <ifem/ifem/application.h>
+#include <ifem/app/application.h>
 
 #include <exception>
 #include <iostream>
@@ -14,7 +14,7 @@ main(int argc, char **argv)
   try
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return ifem::run_application(argc, argv);
+      return ifem::app::run_application(argc, argv);
     }
   catch (const std::exception &e)
     {

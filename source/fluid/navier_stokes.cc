@@ -675,8 +675,8 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::set_added_operator(const AddedOperator      *op,
-                                          const AddedOperatorSolve &settings)
+    NavierStokes<dim>::set_added_operator(const lac::AddedOperator      *op,
+                                          const lac::AddedOperatorSolve &settings)
     {
       IFEM_CHECK_INPUT(op == nullptr || parameters.linear_solver == LinearSolver::direct,
                        "Fluid/Linear solver: an operator added to the fluid's equations "
@@ -697,9 +697,10 @@ namespace ifem
       if (op != nullptr && settings.capacitance && op->n_factor_rows() > 0)
         {
           if (!capacitance)
-            capacitance = std::make_unique<CapacitanceSolver>(zero_constraints,
-                                                              parameters.direct_solver_package,
-                                                              timer);
+            capacitance =
+              std::make_unique<lac::CapacitanceSolver>(zero_constraints,
+                                                       parameters.direct_solver_package,
+                                                       timer);
         }
       else
         capacitance.reset();
@@ -1164,7 +1165,7 @@ namespace ifem
                                  system_rhs,
                                  added_solve.capacitance_space);
               ++added_statistics.capacitance_solves;
-              if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
+              if (capacitance->last_solve_space() == lac::CapacitanceSpace::fluid_band)
                 ++added_statistics.capacitance_band_solves;
               added_statistics.capacitance_size = capacitance->last_system_size();
               added_statistics.capacitance_columns += capacitance->n_columns() - n_columns;

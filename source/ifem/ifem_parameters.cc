@@ -155,9 +155,9 @@ namespace ifem
       {
         const std::string space = prm.get("Capacitance space");
         semi_implicit_solve.capacitance_space =
-          space == "solid points" ? fluid::CapacitanceSpace::solid_points :
-          space == "fluid band"   ? fluid::CapacitanceSpace::fluid_band :
-                                    fluid::CapacitanceSpace::automatic;
+          space == "solid points" ? lac::CapacitanceSpace::solid_points :
+          space == "fluid band"   ? lac::CapacitanceSpace::fluid_band :
+                                    lac::CapacitanceSpace::automatic;
       }
       semi_implicit_solve.relative_tolerance = prm.get_double("Semi-implicit tolerance");
       semi_implicit_solve.refactorisation_iterations =

@@ -27,6 +27,16 @@ namespace ifem
         return "fe";
       }
 
+      /**
+       * The cell's k+1 nodes per direction, (k+1)/2 node spacings either side of a point
+       * at the cell's centre (k the velocity degree).
+       */
+      double
+      half_width() const override
+      {
+        return 0.5 * (element.degree + 1);
+      }
+
       Tensor<1, dim>
       reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const override;
 

@@ -52,6 +52,14 @@ namespace ifem
         (void)dof_handler;
       }
 
+      /**
+       * Half-width of a point's support in fluid velocity-node spacings, the same in every
+       * direction and cell: the a/2 of the explicit coupling's stability estimate
+       * (doc/stability.md).
+       */
+      virtual double
+      half_width() const = 0;
+
       /** Half-width, per direction, of the support of a point in @p cell. */
       virtual Tensor<1, dim>
       reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const = 0;

@@ -33,6 +33,13 @@ namespace ifem
       void
       check_mesh(const DoFHandler<dim> &dof_handler) const override;
 
+      /** Peskin's four-point function reaches two node spacings either side. */
+      double
+      half_width() const override
+      {
+        return 2;
+      }
+
       Tensor<1, dim>
       reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const override;
 

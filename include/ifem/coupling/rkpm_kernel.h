@@ -32,6 +32,13 @@ namespace ifem
         return "rkpm";
       }
 
+      /** The dilation: the window reaches a_d = dilation node spacings either side. */
+      double
+      half_width() const override
+      {
+        return dilation;
+      }
+
       Tensor<1, dim>
       reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const override;
 

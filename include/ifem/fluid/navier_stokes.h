@@ -20,9 +20,9 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <ifem/fluid/added_operator.h>
+#include <ifem/lac/added_operator.h>
 #include <ifem/fluid/boundary_conditions.h>
-#include <ifem/fluid/capacitance_solver.h>
+#include <ifem/lac/capacitance_solver.h>
 #include <ifem/fluid/fluid_parameters.h>
 
 #include <array>
@@ -152,7 +152,8 @@ namespace ifem
        * must live as long as it is set.
        */
       void
-      set_added_operator(const AddedOperator *op, const AddedOperatorSolve &settings = {});
+      set_added_operator(const lac::AddedOperator      *op,
+                         const lac::AddedOperatorSolve &settings = {});
 
       /** What the solves with an added operator cost since it was set. */
       struct AddedOperatorStatistics
@@ -443,16 +444,16 @@ namespace ifem
       TrilinosWrappers::MPI::Vector        normalised_solution;   ///< ghosted, pressure mean 0
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
 
-      const AddedOperator                            *added_operator = nullptr;
-      AddedOperatorSolve                              added_solve;
+      const lac::AddedOperator                       *added_operator = nullptr;
+      lac::AddedOperatorSolve                         added_solve;
       AddedOperatorStatistics                         added_statistics;
       TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
       std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
       std::unique_ptr<SolverControl>                  coupled_control;
-      bool coupled_factorisation_stale = true;        ///< renew before the next solve
-      std::unique_ptr<CapacitanceSolver> capacitance; ///< for a constant J
-      double                             factorisation_time = 0; ///< wall time of the last one
-      double       extra_iteration_time                     = 0; ///< spent on iterations since
+      bool coupled_factorisation_stale = true;             ///< renew before the next solve
+      std::unique_ptr<lac::CapacitanceSolver> capacitance; ///< for a constant J
+      double       factorisation_time             = 0;     ///< wall time of the last one
+      double       extra_iteration_time           = 0;     ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
       double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
       bool         last_stale_solve_failed        = false; ///< the next one factorises first

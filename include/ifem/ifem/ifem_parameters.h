@@ -2,7 +2,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <ifem/fluid/added_operator.h>
+#include <ifem/lac/added_operator.h>
 
 namespace ifem
 {
@@ -29,7 +29,7 @@ namespace ifem
 
     Scheme scheme = Scheme::explicit_force;
     /** How the fluid solves its system with the semi-implicit coupling's operator. */
-    fluid::AddedOperatorSolve semi_implicit_solve;
+    lac::AddedOperatorSolve semi_implicit_solve;
     /** Subtract the artificial fluid's viscous stress inside the solid (Eq. 23a). */
     bool artificial_fluid_viscous_stress = false;
     /** Tether springs on the nodes of Solid/Fixed boundary ids: k_I = m_I omega^2. */

@@ -5,7 +5,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <ifem/coupling/coupling_operator.h>
-#include <ifem/fluid/added_operator.h>
+#include <ifem/lac/added_operator.h>
 #include <ifem/solid/lagrangian_solid.h>
 
 #include <vector>
@@ -29,7 +29,7 @@ namespace ifem
    * (one MPI rank).
    */
   template <int dim>
-  class ImmersedSolidOperator : public fluid::AddedOperator
+  class ImmersedSolidOperator : public lac::AddedOperator
   {
   public:
     /** Both objects must outlive this one. */

@@ -13,7 +13,7 @@ namespace ifem
 {
   using namespace dealii;
 
-  namespace fluid
+  namespace lac
   {
     /**
      * A linear operator L on the fluid's velocity that something outside the fluid adds to
@@ -114,5 +114,5 @@ namespace ifem
       unsigned int     refactorisation_iterations = 0;
       unsigned int     max_iterations             = 100;
     };
-  } // namespace fluid
+  } // namespace lac
 } // namespace ifem

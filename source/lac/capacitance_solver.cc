@@ -3,11 +3,11 @@
 #include <Amesos.h>
 
 #include <ifem/base/input_error.h>
-#include <ifem/fluid/capacitance_solver.h>
+#include <ifem/lac/capacitance_solver.h>
 
 namespace ifem
 {
-  namespace fluid
+  namespace lac
   {
     CapacitanceSolver::CapacitanceSolver(const AffineConstraints<double> &constraints,
                                          const std::string               &package,
@@ -15,7 +15,8 @@ namespace ifem
       : package(package)
       , constraints(constraints)
       , timer(timer)
-    {}
+    {
+    }
 
 
 
@@ -86,8 +87,8 @@ namespace ifem
       std::vector<std::vector<std::pair<types::global_dof_index, double>>> dof_rows(
         L.n_factor_rows());
       {
-        std::vector<types::global_dof_index>                 dofs;
-        std::vector<double>                                  weights;
+        std::vector<types::global_dof_index>                dofs;
+        std::vector<double>                                 weights;
         std::unordered_map<types::global_dof_index, double> row;
         for (unsigned int i = 0; i < dof_rows.size(); ++i)
           {
@@ -118,8 +119,7 @@ namespace ifem
             constexpr unsigned int block = 128;
             for (unsigned int first = 0; first < missing.size(); first += block)
               {
-                const unsigned int m =
-                  std::min<unsigned int>(block, missing.size() - first);
+                const unsigned int m = std::min<unsigned int>(block, missing.size() - first);
                 Epetra_MultiVector e(*map, m), z(*map, m);
                 for (unsigned int j = 0; j < m; ++j)
                   e.ReplaceGlobalValue(static_cast<int>(missing[first + j]), j, 1.0);
@@ -182,10 +182,10 @@ namespace ifem
       const double c          = C->n_nonzero_elements() / std::max(n, 1.);
       const double point_cost = 2. / 3. * n * n * n + n * k * nb + n * n * (k + c);
       const double band_cost  = (2. + 2. / 3.) * nb * nb * nb / 3. + n * k * c * k;
-      last_space = space;
+      last_space              = space;
       if (space == CapacitanceSpace::automatic)
-        last_space =
-          band_cost < point_cost ? CapacitanceSpace::fluid_band : CapacitanceSpace::solid_points;
+        last_space = band_cost < point_cost ? CapacitanceSpace::fluid_band :
+                                              CapacitanceSpace::solid_points;
       last_size = last_space == CapacitanceSpace::fluid_band ? n_active : rows.size();
 
       // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system
@@ -343,5 +343,5 @@ namespace ifem
       for (unsigned int a = 0; a < nb; ++a)
         b[active_dofs[a]] = u[a];
     }
-  } // namespace fluid
+  } // namespace lac
 } // namespace ifem

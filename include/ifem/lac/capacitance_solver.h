@@ -9,7 +9,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
-#include <ifem/fluid/added_operator.h>
+#include <ifem/lac/added_operator.h>
 
 #include <Amesos_BaseSolver.h>
 #include <Epetra_LinearProblem.h>
@@ -23,7 +23,7 @@
 
 namespace ifem
 {
-  namespace fluid
+  namespace lac
   {
     /**
      * Solves (J + L) x = r exactly for an added operator in factored form L = P^T C P (P
@@ -48,8 +48,9 @@ namespace ifem
      *
      * a dense system of size |B|, which depends on the region the solid covers but not on
      * its refinement or degree. Both forms use only the columns the points reach in this
-     * solve (the band computed so far also holds those of where the solid has been). solve() takes the smaller of the two by an estimate of
-     * their flops (CapacitanceSpace::automatic), or the one it is told.
+     * solve (the band computed so far also holds those of where the solid has been). solve()
+     * takes the smaller of the two by an estimate of their flops (CapacitanceSpace::automatic),
+     * or the one it is told.
      *
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
      * weight goes to its masters, Dirichlet DoFs drop out), so that x is the solution of
@@ -140,8 +141,8 @@ namespace ifem
       std::unique_ptr<Epetra_LinearProblem> problem;
       std::unique_ptr<Amesos_BaseSolver>    solver;
       std::unique_ptr<Epetra_Map>           map;
-      const AffineConstraints<double> &constraints;
-      TimerOutput                     &timer;
+      const AffineConstraints<double>      &constraints;
+      TimerOutput                          &timer;
 
       std::unordered_map<types::global_dof_index, unsigned int> column_of_dof;
       std::vector<types::global_dof_index>                      column_dofs;
@@ -162,5 +163,5 @@ namespace ifem
       /** P, by active column. */
       std::vector<std::vector<std::pair<unsigned int, double>>> rows;
     };
-  } // namespace fluid
+  } // namespace lac
 } // namespace ifem

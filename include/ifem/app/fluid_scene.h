@@ -1,0 +1,52 @@
+#pragma once
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/convergence_table.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <ifem/base/grid_description.h>
+#include <ifem/fluid/boundary_conditions.h>
+#include <ifem/fluid/flow_functionals.h>
+#include <ifem/fluid/fluid_parameters.h>
+#include <ifem/app/run_options.h>
+#include <ifem/app/scene_parameters.h>
+
+namespace ifem
+{
+  namespace app
+  {
+    /**
+     * A scene of kind "fluid": Navier-Stokes alone on the "Fluid grid", steady or in time,
+     * with its flow functionals as a CSV time series, VTU/PVD output, errors against an exact
+     * solution (optionally on several refinements, with rates) and a timing summary.
+     */
+    template <int dim>
+    class FluidScene
+    {
+    public:
+      FluidScene(ParameterHandler      &prm,
+                 const SceneParameters &scene,
+                 const RunOptions      &options);
+
+      void
+      run();
+
+    private:
+      void
+      run_cycle(const unsigned int cycle);
+      void
+      run_cycle(const unsigned int cycle, TimerOutput &timer);
+
+      const SceneParameters         &scene;
+      const RunOptions              &options;
+      MPI_Comm                       mpi_communicator;
+      ConditionalOStream             pcout;
+      GridDescription                grid;
+      fluid::FluidParameters         fluid_parameters;
+      fluid::BoundaryConditions<dim> boundary_conditions;
+      fluid::FlowFunctionals<dim>    functionals;
+      ConvergenceTable               convergence;
+    };
+  } // namespace app
+} // namespace ifem

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ifem/base/step_agreement.h>
+
+#include <set>
+#include <string>
+
+namespace ifem
+{
+  using namespace dealii;
+  namespace app
+  {
+
+    /**
+     * What a scene is and how it runs, in the subsections "Scene", "Time", "Output",
+     * "Checkpoint", "Failures" and "Verification": its dimension and kind (which modules it
+     * builds), the time interval and step, what it writes where, and what a failed step does.
+     * The physics of each module has its own subsections.
+     */
+    struct SceneParameters
+    {
+      static void
+      declare_parameters(ParameterHandler &prm);
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      unsigned int dimension = 2;
+      std::string  kind      = "fluid";
+
+      double start_time = 0;
+      double end_time   = 1;
+      double time_step  = 1e-2;
+
+      std::string           output_directory  = "output";
+      std::string           output_name       = "fluid";
+      unsigned int          output_interval   = 10; ///< steps between VTU outputs; 0: none
+      unsigned int          progress_interval = 10;
+      unsigned int          subdivisions = 0; ///< of each cell in the VTU output; 0: the degree
+      std::set<std::string> output_fields;    ///< IFEM: "fluid", "solid", "particles"
+      bool                  xdmf_output = false; ///< XDMF + HDF5 instead of VTU (not particles)
+
+      unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
+      bool         resume              = false; ///< from <output directory>/checkpoint.bin
+
+      double agreement_timeout = 60; ///< seconds a failed rank waits for the others
+      StepAgreement::FaultInjection fault_injection; ///< for tests of the failure path
+
+      std::string  exact_solution;             ///< dim+1 expressions, empty: none
+      unsigned int convergence_cycles = 1;     ///< runs on successively refined meshes
+      bool         halve_time_step    = false; ///< and with dt halved each cycle
+      bool         refine_mesh        = true;  ///< and with the mesh refined each cycle
+    };
+  } // namespace app
+} // namespace ifem

@@ -1,0 +1,288 @@
+#include <deal.II/base/timer.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/base/step_agreement.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/app/fluid_scene.h>
+#include <ifem/fluid/fluid_setup.h>
+#include <ifem/io/csv_table.h>
+#include <ifem/io/output_series.h>
+#include <ifem/app/timed_run.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace ifem
+{
+  namespace app
+  {
+    template <int dim>
+    FluidScene<dim>::FluidScene(ParameterHandler      &prm,
+                                const SceneParameters &scene,
+                                const RunOptions      &options)
+      : scene(scene)
+      , options(options)
+      , mpi_communicator(MPI_COMM_WORLD)
+      , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      prm.enter_subsection("Fluid grid");
+      grid.section = "Fluid grid";
+      grid.parse_parameters(prm);
+      prm.leave_subsection();
+      fluid_parameters.parse_parameters(prm);
+      boundary_conditions.parse_parameters(prm);
+      functionals.parse_parameters(prm);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidScene<dim>::run()
+    {
+      for (unsigned int cycle = 0; cycle < scene.convergence_cycles; ++cycle)
+        run_cycle(cycle);
+
+      if (!scene.exact_solution.empty())
+        {
+          convergence.set_scientific("u L2", true);
+          convergence.set_scientific("u H1", true);
+          convergence.set_scientific("p L2", true);
+          for (const auto *c : {"u L2", "u H1", "p L2"})
+            convergence.set_precision(c, 4);
+          if (scene.convergence_cycles > 1)
+            {
+              // rates per halving of h, or per halving of dt when only dt is refined
+              const std::string  reference = scene.refine_mesh ? "cells" : "steps";
+              const unsigned int exponent  = scene.refine_mesh ? dim : 1;
+              for (const auto *c : {"u L2", "u H1", "p L2"})
+                convergence.evaluate_convergence_rates(c,
+                                                       reference,
+                                                       ConvergenceTable::reduction_rate_log2,
+                                                       exponent);
+            }
+          pcout << "\nErrors against the exact solution:\n";
+          if (pcout.is_active())
+            convergence.write_text(std::cout);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidScene<dim>::run_cycle(const unsigned int cycle)
+    {
+      run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
+        run_cycle(cycle, timer);
+      });
+    }
+
+
+
+    template <int dim>
+    void
+    FluidScene<dim>::run_cycle(const unsigned int cycle, TimerOutput &timer)
+    {
+      Timer wall_clock;
+
+      parallel::distributed::Triangulation<dim> triangulation(mpi_communicator);
+      grid.create(triangulation);
+      if (scene.refine_mesh)
+        triangulation.refine_global(cycle);
+
+      boundary_conditions.set_time(scene.start_time);
+      fluid::NavierStokes<dim> fluid(triangulation,
+                                     fluid_parameters,
+                                     boundary_conditions,
+                                     timer);
+      fluid.setup(scene.start_time);
+      fluid::apply_initial_velocity(fluid, fluid_parameters, boundary_conditions, scene.start_time);
+
+      const bool steady = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
+      pcout << fluid::describe_fluid(fluid,
+                              fluid_parameters,
+                              triangulation,
+                              boundary_conditions,
+                              scene.convergence_cycles > 1 ?
+                                "Fluid (cycle " + std::to_string(cycle) + ")" :
+                                "Fluid");
+
+      // Output: only the last cycle writes files
+      const bool         last_cycle = cycle + 1 == scene.convergence_cycles;
+      const std::string &dir        = scene.output_directory;
+      const bool         is_root    = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
+      io::OutputSeries   series(dir,
+                              scene.output_name,
+                              mpi_communicator,
+                              scene.xdmf_output ? io::OutputSeries::Format::xdmf :
+                                                    io::OutputSeries::Format::vtu);
+      auto               write_vtu = [&](const double t) {
+        if (!last_cycle || scene.output_interval == 0)
+          return;
+        TimerOutput::Scope scope(timer, "output: VTU");
+        DataOut<dim>       data_out;
+        data_out.attach_dof_handler(fluid.get_dof_handler());
+        fluid.attach_output(data_out);
+        const unsigned int sub =
+          scene.subdivisions ? scene.subdivisions : fluid_parameters.velocity_degree;
+        data_out.build_patches(fluid.get_mapping(), sub, DataOut<dim>::curved_inner_cells);
+        series.write(data_out, t);
+      };
+
+      std::vector<std::string> columns = {"time"};
+      for (const auto &c : functionals.columns())
+        columns.push_back(c);
+      io::CSVTable        csv(dir + "/" + scene.output_name + "_functionals.csv",
+                       columns,
+                       last_cycle && is_root && !functionals.empty());
+      std::vector<double> values;
+      auto                record_functionals = [&](const double t) {
+        if (functionals.empty())
+          return;
+        TimerOutput::Scope scope(timer, "fluid: functionals");
+        values = functionals.evaluate(fluid, fluid_parameters.density);
+        std::vector<double> row = {t};
+        row.insert(row.end(), values.begin(), values.end());
+        csv.add_row(row);
+      };
+      auto print_functionals = [&]() {
+        if (functionals.empty())
+          return;
+        const auto names = functionals.columns();
+        pcout << "  ";
+        for (unsigned int i = 0; i < names.size(); ++i)
+          pcout << names[i] << " = " << std::setprecision(8) << values[i]
+                << (i + 1 < names.size() ? ", " : "\n");
+      };
+
+      double       t             = scene.start_time;
+      unsigned int n_steps_taken = 0;
+      try
+        {
+          if (steady)
+            {
+              const unsigned int its = fluid.solve_steady();
+              pcout << "  steady Newton: converged, final residual " << std::scientific
+                    << std::setprecision(1) << fluid.last_residual() << std::defaultfloat
+                    << (options.print_timing ? " (" + std::to_string(its) + " iterations)" : "")
+                    << "\n";
+              record_functionals(t);
+              print_functionals();
+              write_vtu(t);
+            }
+          else
+            {
+              record_functionals(t);
+              write_vtu(t);
+              const double dt =
+                scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0);
+              const unsigned int n_steps = static_cast<unsigned int>(
+                std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+              // a failed step is undone on every rank together (StepAgreement)
+              StepAgreement agreement(mpi_communicator,
+                                      scene.agreement_timeout,
+                                      scene.fault_injection);
+              // the fluid starts at the scene's start time
+              for (unsigned int step = 1; step <= n_steps; ++step)
+                {
+                  // the last step ends at the end time; it keeps dt (and a factorisation)
+                  // when it differs from dt by round-off only
+                  const double remaining = scene.end_time - fluid.time();
+                  const double used_dt =
+                    (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
+                  unsigned int its = 0;
+                  {
+                    const auto         start = fluid.get_state();
+                    std::ostringstream label;
+                    label << "the step to t = " << std::setprecision(6)
+                          << fluid.time() + used_dt;
+                    agreement.run([&]() { its = fluid.advance(used_dt); },
+                                  [&]() { fluid.set_state(start); },
+                                  label.str());
+                  }
+                  t = fluid.time();
+                  record_functionals(t);
+                  if (scene.progress_interval &&
+                      (step % scene.progress_interval == 0 || step == n_steps))
+                    {
+                      pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
+                            << std::setprecision(4) << t << "  dt = " << std::setprecision(2)
+                            << used_dt << "  CFL = " << std::fixed << std::setprecision(3)
+                            << fluid.cfl_number(used_dt) << std::scientific
+                            << std::setprecision(2) << "  residual0 = " << fluid.last_residual()
+                            << std::defaultfloat;
+                      if (fluid_parameters.convection == fluid::Convection::newton)
+                        pcout << "  Newton its = " << its;
+                      // iteration counts differ between library versions: not in test output
+                      if (fluid_parameters.linear_solver == fluid::LinearSolver::fgmres &&
+                          options.print_timing)
+                        pcout << "  FGMRES its = " << fluid.linear_iterations();
+                      if (options.print_timing)
+                        pcout << "  wall = " << std::fixed << std::setprecision(1)
+                              << wall_clock.wall_time() << " s" << std::defaultfloat;
+                      pcout << std::endl; // flushed: long runs are followed with tail -f
+                    }
+                  if (scene.output_interval &&
+                      (step % scene.output_interval == 0 || step == n_steps))
+                    write_vtu(t);
+                }
+              n_steps_taken = n_steps;
+              pcout << "  final time " << t << "\n";
+              print_functionals();
+            }
+        }
+      catch (const RunAborted &)
+        {
+          // the fluid still holds the last accepted state: write it, then stop
+          if (last_cycle && scene.output_interval > 0)
+            {
+              write_vtu(fluid.time());
+              pcout << "  run aborted after t = " << fluid.time() << "; the last good state is "
+                    << dir << "/" << scene.output_name << ".pvd, record " << series.size() - 1
+                    << std::endl;
+            }
+          else
+            pcout << "  run aborted after t = " << fluid.time() << std::endl;
+          throw;
+        }
+
+      if (!scene.exact_solution.empty())
+        {
+          auto exact = make_parsed_function<dim>(scene.exact_solution,
+                                                 dim + 1,
+                                                 boundary_conditions.constants(),
+                                                 "Verification/Exact solution");
+          exact->set_time(t);
+          const auto errors = fluid.errors_against(*exact);
+          convergence.add_value("cycle", cycle);
+          convergence.add_value("cells", triangulation.n_global_active_cells());
+          convergence.add_value("dofs", fluid.n_dofs());
+          if (!steady)
+            {
+              convergence.add_value("dt",
+                                    scene.time_step /
+                                      (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0));
+              convergence.add_value("steps", n_steps_taken);
+            }
+          convergence.add_value("u L2", errors[0]);
+          convergence.add_value("u H1", errors[1]);
+          convergence.add_value("p L2", errors[2]);
+        }
+
+      if (options.print_timing)
+        {
+          pcout << "  wall time " << std::fixed << std::setprecision(2)
+                << wall_clock.wall_time() << " s" << std::defaultfloat << "\n";
+        }
+    }
+
+
+
+    template class FluidScene<2>;
+    template class FluidScene<3>;
+  } // namespace app
+} // namespace ifem
