@@ -20,10 +20,12 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <ifem/lac/added_operator.h>
 #include <ifem/fluid/boundary_conditions.h>
-#include <ifem/lac/capacitance_solver.h>
+#include <ifem/fluid/cell_assembler.h>
 #include <ifem/fluid/fluid_parameters.h>
+#include <ifem/lac/added_operator.h>
+#include <ifem/lac/added_operator_solver.h>
+#include <ifem/lac/saddle_point_solver.h>
 
 #include <array>
 #include <functional>
@@ -156,22 +158,12 @@ namespace ifem
                          const lac::AddedOperatorSolve &settings = {});
 
       /** What the solves with an added operator cost since it was set. */
-      struct AddedOperatorStatistics
-      {
-        unsigned int solves                  = 0;
-        unsigned int iterations              = 0; ///< GMRES iterations, all solves
-        unsigned int max_iterations          = 0; ///< of one solve
-        unsigned int factorisations          = 0;
-        std::size_t  nonzeros                = 0; ///< of the last factorised matrix J + L
-        unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
-        unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
-        unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
-        unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
-      };
+      using AddedOperatorStatistics = lac::AddedOperatorSolver::Statistics;
       const AddedOperatorStatistics &
       added_operator_statistics() const
       {
-        return added_statistics;
+        static const AddedOperatorStatistics none;
+        return added_solver ? added_solver->statistics() : none;
       }
 
       /**
@@ -319,14 +311,6 @@ namespace ifem
       }
 
     private:
-      /** What the residual and the Jacobian contain in one step. */
-      struct StepForm
-      {
-        double     mass_coefficient = 0; ///< a0 / dt (0 for steady)
-        Convection convection       = Convection::none;
-        bool       use_history      = false; ///< history and extrapolation vectors are set
-      };
-
       void
       make_constraints();
       /** impulsive_start() of the owned vector @p initial, before the constraints are set. */
@@ -338,8 +322,9 @@ namespace ifem
       /**
        * The one cell loop of the discrete equations: for each locally owned cell with
        * filter(cell), the cell residual (as -R) and, if @p assemble_matrix, the Jacobian
-       * (and the preconditioner matrices of the FGMRES path), handed to action(dofs, -R, J,
-       * P, L). assemble() and boundary_force() differ only in the filter and the action.
+       * (and the preconditioner matrices of the FGMRES path), computed by a CellAssembler
+       * and handed to action(assembler). assemble() and boundary_force() differ only in the
+       * filter and the action.
        */
       template <typename CellFilter, typename CellAction>
       void
@@ -347,10 +332,6 @@ namespace ifem
                 const bool        assemble_matrix,
                 const CellFilter &filter,
                 const CellAction &action) const;
-      /** dst += the condensed added operator applied to src (constraints applied first). */
-      void
-      apply_added_operator(TrilinosWrappers::MPI::Vector       &dst,
-                           const TrilinosWrappers::MPI::Vector &src) const;
       /**
        * Adds the entries of the cells' couplings between components c and d for which
        * @p couples(c, d) holds (default: the system matrix, all but pressure-pressure) to
@@ -363,21 +344,24 @@ namespace ifem
           [](const unsigned int c, const unsigned int d) {
             return c != dim || d != dim;
           }) const;
-      /** Assembles J + L (the current system matrix and added operator) and factorises it. */
-      void
-      factorise_with_added_operator();
-      /** GMRES on (J + L) update = rhs, preconditioned by the last factorisation. */
-      void
-      solve_with_added_operator(TrilinosWrappers::MPI::Vector       &update,
-                                const TrilinosWrappers::MPI::Vector &rhs);
       /** The system matrix (if asked) and the right-hand side -R of Newton's method. */
       void
       assemble(const StepForm &form, const bool assemble_matrix);
+      /** Factorises J (direct) or builds the AMG hierarchies of the FGMRES path. */
       void
       factorise_or_prepare();
+      /**
+       * J update = rhs by the direct solver or FGMRES (with an added operator: J + L, by
+       * the AddedOperatorSolver; @p J_unchanged: J is the matrix of the previous solve).
+       */
       void
       solve_linear(TrilinosWrappers::MPI::Vector       &update,
-                   const TrilinosWrappers::MPI::Vector &rhs);
+                   const TrilinosWrappers::MPI::Vector &rhs,
+                   const bool                           J_unchanged);
+      /**
+       * Newton's method on the step's residual from evaluation_point (the Stokes operator in
+       * the first iteration if @p stokes_start); returns the iterations.
+       */
       unsigned int
       newton(const StepForm &form, const bool stokes_start);
       /** Throws RunAborted if @p ghosted holds a NaN or Inf (at @p time). */
@@ -421,12 +405,11 @@ namespace ifem
       /** Owned work vectors of the time step (allocated once in setup()). */
       mutable std::array<TrilinosWrappers::MPI::Vector, 3> work;
 
-      std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_solver;
-      std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
-      std::unique_ptr<TrilinosWrappers::PreconditionAMG> laplace_amg;
+      std::unique_ptr<TrilinosWrappers::SolverDirect> direct_solver;
+      std::unique_ptr<SolverControl>                  direct_control;
+      lac::SaddlePointSolver                          saddle_point_solver; ///< FGMRES path
       double factorised_coefficient_for_laplace = 0; ///< a0/dt of the Cahouet-Chabard term
-      unsigned int                   last_linear_iterations = 0;
-      std::unique_ptr<SolverControl> direct_control;
+      unsigned int last_linear_iterations       = 0;
 
       double       current_time           = 0;
       double       last_cfl               = 0; ///< of the last IMEX step
@@ -445,22 +428,9 @@ namespace ifem
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
 
       const lac::AddedOperator                       *added_operator = nullptr;
-      lac::AddedOperatorSolve                         added_solve;
-      AddedOperatorStatistics                         added_statistics;
-      TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
-      std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
-      std::unique_ptr<SolverControl>                  coupled_control;
-      bool coupled_factorisation_stale = true;             ///< renew before the next solve
-      std::unique_ptr<lac::CapacitanceSolver> capacitance; ///< for a constant J
-      double       factorisation_time             = 0;     ///< wall time of the last one
-      double       extra_iteration_time           = 0;     ///< spent on iterations since
-      unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
-      double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
-      bool         last_stale_solve_failed        = false; ///< the next one factorises first
-      /** Owned work vectors of the added operator. */
-      mutable std::array<TrilinosWrappers::MPI::Vector, 4> added_work;
-      mutable std::unique_ptr<DataPostprocessor<dim>>      vorticity_postprocessor;
-      mutable Vector<float>                                subdomain_indicator;
+      std::unique_ptr<lac::AddedOperatorSolver>       added_solver; ///< while it is set
+      mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
+      mutable Vector<float>                           subdomain_indicator;
 
       /** Where pressure_at() found a point (the mesh is fixed, so this is done once). */
       struct PointLocation

@@ -1,0 +1,166 @@
+#pragma once
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <ifem/lac/added_operator.h>
+#include <ifem/lac/capacitance_solver.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace ifem
+{
+  namespace lac
+  {
+    /**
+     * Solves (J + L) x = b for a sparse matrix J (the fluid's Jacobian) and an AddedOperator
+     * L (the semi-implicit coupling's solid term), by one of two paths:
+     *   - while J stays the same from step to step and L has a factored form: exactly, by
+     *     the capacitance matrix of L with a factorisation of J alone (CapacitanceSolver);
+     *   - otherwise: GMRES on J + L, right-preconditioned by a direct factorisation of
+     *     J + L_f, L_f the operator at the last factorisation. The factorisation is renewed
+     *     when J changes and by the rule of AddedOperatorSolve (a fixed number of
+     *     iterations, or the automatic one that balances the cost of the extra iterations
+     *     against that of a factorisation).
+     *
+     * L acts on unconstrained vectors: the solver applies the homogeneous constraints of
+     * the system around it (a hanging node's value is taken from its masters before, its
+     * share is given to them after, Dirichlet DoFs drop out), as the cell terms of J are.
+     */
+    class AddedOperatorSolver
+    {
+    public:
+      using VectorType = TrilinosWrappers::MPI::Vector;
+
+      /** What the solves have cost since the solver was made. */
+      struct Statistics
+      {
+        unsigned int solves                  = 0;
+        unsigned int iterations              = 0; ///< GMRES iterations, all solves
+        unsigned int max_iterations          = 0; ///< of one solve
+        unsigned int factorisations          = 0;
+        std::size_t  nonzeros                = 0; ///< of the last factorised matrix J + L
+        unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
+        unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
+        unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
+        unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
+      };
+
+      /** Adds the entries of J's sparsity pattern (constraints condensed) to its argument. */
+      using SparsityFunction = std::function<void(TrilinosWrappers::SparsityPattern &)>;
+
+      /**
+       * @p constraints: the homogeneous constraints of the system; @p owned and
+       * @p relevant: the DoFs of this rank and those it sees; @p package: the Amesos direct
+       * solver; @p make_sparsity: J's pattern. The references must outlive this object;
+       * call reinit() after the DoFs change.
+       */
+      AddedOperatorSolver(const AffineConstraints<double> &constraints,
+                          const IndexSet                  &owned,
+                          const IndexSet                  &relevant,
+                          const MPI_Comm                   comm,
+                          const std::string               &package,
+                          const SparsityFunction          &make_sparsity,
+                          TimerOutput                     &timer);
+      ~AddedOperatorSolver();
+
+      /** The operator (which must outlive its use here) and how to solve with it. */
+      void
+      set_operator(const AddedOperator &op, const AddedOperatorSolve &settings);
+
+      /** The DoFs have changed: work vectors anew, every factorisation forgotten. */
+      void
+      reinit();
+
+      /** J has changed: J + L is factorised again before the next solve, J's columns go. */
+      void
+      matrix_changed();
+
+      /**
+       * Solves (J + L) @p x = @p b (owned vectors). @p J_unchanged: J is the one of the
+       * previous solve (the capacitance path may be taken). @p iterate: the iterate the
+       * step started from, which sets the scale of GMRES's tolerance. @p time names the step
+       * in the error of a GMRES that does not converge even with a fresh factorisation
+       * (RunAborted).
+       */
+      void
+      solve(const TrilinosWrappers::SparseMatrix &J,
+            const bool                            J_unchanged,
+            VectorType                           &x,
+            const VectorType                     &b,
+            const VectorType                     &iterate,
+            const double                          time);
+
+      /**
+       * @p dst += @p factor times L @p x, condensed; @p x satisfies the constraints (it is
+       * taken as it is). For the residual: -R gains -L x.
+       */
+      void
+      add_operator(const VectorType &x, const double factor, VectorType &dst) const;
+
+      /** GMRES iterations of the last solve (0 for the capacitance path). */
+      unsigned int
+      last_iterations() const
+      {
+        return last_linear_iterations;
+      }
+
+      const Statistics &
+      statistics() const
+      {
+        return statistics_;
+      }
+
+    private:
+      /** dst += condensed L src (the constraints are applied to src first). */
+      void
+      apply_operator(VectorType &dst, const VectorType &src) const;
+      /** Assembles J + L and factorises it. */
+      void
+      factorise(const TrilinosWrappers::SparseMatrix &J);
+      /** GMRES on (J + L) x = b, preconditioned by the last factorisation. */
+      void
+      solve_by_gmres(const TrilinosWrappers::SparseMatrix &J,
+                     VectorType                           &x,
+                     const VectorType                     &b,
+                     const VectorType                     &iterate,
+                     const double                          time);
+
+      const AffineConstraints<double> &constraints;
+      const IndexSet                  &owned;
+      const IndexSet                  &relevant;
+      const MPI_Comm                   comm;
+      const std::string                package;
+      const SparsityFunction           make_sparsity;
+      TimerOutput                     &timer;
+
+      const AddedOperator *op = nullptr;
+      AddedOperatorSolve   settings;
+      Statistics           statistics_;
+      unsigned int         last_linear_iterations = 0;
+
+      TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
+      std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
+      std::unique_ptr<SolverControl>                  coupled_control;
+      bool                               factorisation_stale = true; ///< renew first
+      std::unique_ptr<CapacitanceSolver> capacitance;                ///< for a constant J
+      double                             factorisation_time = 0; ///< wall time of the last one
+      double       extra_iteration_time                     = 0; ///< spent on iterations since
+      unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
+      double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
+      bool         last_stale_solve_failed        = false; ///< the next one factorises first
+      /** Owned work vectors. */
+      mutable std::array<VectorType, 4> work;
+    };
+  } // namespace lac
+} // namespace ifem

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <deal.II/base/index_set.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+namespace ifem
+{
+  namespace lac
+  {
+    using namespace dealii;
+
+    /**
+     * Adds @p factor times the owned entries of @p b to @p dst condensed with the homogeneous
+     * @p constraints, as distribute_local_to_global() treats a cell's right-hand side: a
+     * constrained DoF's share goes to the DoFs of its constraint line with their weights (a
+     * hanging node's to its masters), and that of a DoF constrained to zero (Dirichlet) is
+     * dropped. Then b . v is the same for every v that satisfies the constraints. @p dst
+     * needs a compress(add) afterwards (the targets may be owned by another rank).
+     */
+    void
+    add_condensed(const AffineConstraints<double>     &constraints,
+                  const IndexSet                      &owned,
+                  const TrilinosWrappers::MPI::Vector &b,
+                  const double                         factor,
+                  TrilinosWrappers::MPI::Vector       &dst);
+  } // namespace lac
+} // namespace ifem

@@ -1,0 +1,275 @@
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/solver_gmres.h>
+
+#include <ifem/base/input_error.h>
+#include <ifem/lac/added_operator_solver.h>
+#include <ifem/lac/condensation.h>
+#include <ifem/lac/function_operator.h>
+
+#include <algorithm>
+
+namespace ifem
+{
+  namespace lac
+  {
+    AddedOperatorSolver::AddedOperatorSolver(const AffineConstraints<double> &constraints,
+                                             const IndexSet                  &owned,
+                                             const IndexSet                  &relevant,
+                                             const MPI_Comm                   comm,
+                                             const std::string               &package,
+                                             const SparsityFunction          &make_sparsity,
+                                             TimerOutput                     &timer)
+      : constraints(constraints)
+      , owned(owned)
+      , relevant(relevant)
+      , comm(comm)
+      , package(package)
+      , make_sparsity(make_sparsity)
+      , timer(timer)
+    {
+      reinit();
+    }
+
+
+
+    AddedOperatorSolver::~AddedOperatorSolver() = default;
+
+
+
+    void
+    AddedOperatorSolver::set_operator(const AddedOperator &added, const AddedOperatorSolve &s)
+    {
+      op                  = &added;
+      settings            = s;
+      factorisation_stale = true;
+      if (settings.capacitance && op->n_factor_rows() > 0)
+        {
+          if (!capacitance)
+            capacitance = std::make_unique<CapacitanceSolver>(constraints, package, timer);
+        }
+      else
+        capacitance.reset();
+    }
+
+
+
+    void
+    AddedOperatorSolver::reinit()
+    {
+      for (auto &w : work)
+        w.reinit(owned, comm);
+      factorisation_stale = true;
+      if (capacitance)
+        capacitance->clear();
+    }
+
+
+
+    void
+    AddedOperatorSolver::matrix_changed()
+    {
+      factorisation_stale = true;
+      if (capacitance)
+        capacitance->clear();
+    }
+
+
+
+    void
+    AddedOperatorSolver::solve(const TrilinosWrappers::SparseMatrix &J,
+                               const bool                            J_unchanged,
+                               VectorType                           &x,
+                               const VectorType                     &b,
+                               const VectorType                     &iterate,
+                               const double                          time)
+    {
+      Assert(op != nullptr, ExcMessage("AddedOperatorSolver: no operator set"));
+      // The exact capacitance solve pays off once J stays the same from step to step
+      // (the steps with a new J, e.g. the first two of BDF2, use GMRES on J + L)
+      if (capacitance && J_unchanged && op->n_factor_rows() > 0)
+        {
+          if (!capacitance->is_factorised())
+            capacitance->factorise(J);
+          const unsigned int n_columns = capacitance->n_columns();
+          capacitance->solve(*op, x, b, settings.capacitance_space);
+          ++statistics_.capacitance_solves;
+          if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
+            ++statistics_.capacitance_band_solves;
+          statistics_.capacitance_size = capacitance->last_system_size();
+          statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
+          last_linear_iterations = 0;
+        }
+      else
+        solve_by_gmres(J, x, b, iterate, time);
+    }
+
+
+
+    void
+    AddedOperatorSolver::add_operator(const VectorType &x,
+                                      const double      factor,
+                                      VectorType       &dst) const
+    {
+      VectorType &xx = work[0];
+      VectorType &y  = work[1];
+      xx             = x;
+      y              = 0;
+      op->vmult_add(y, xx);
+      add_condensed(constraints, owned, y, factor, dst);
+    }
+
+
+
+    void
+    AddedOperatorSolver::apply_operator(VectorType &dst, const VectorType &src) const
+    {
+      VectorType &x = work[0];
+      VectorType &y = work[1];
+      x             = src;
+      constraints.distribute(x); // hanging nodes from their masters, Dirichlet 0
+      y = 0;
+      op->vmult_add(y, x);
+      add_condensed(constraints, owned, y, 1, dst);
+      dst.compress(VectorOperation::add);
+    }
+
+
+
+    void
+    AddedOperatorSolver::factorise(const TrilinosWrappers::SparseMatrix &J)
+    {
+      TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
+      Timer              clock;
+      coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
+      // the blocks' rows may be owned by another rank: the pattern and the matrix take them
+      // on the rows this rank can see
+      TrilinosWrappers::SparsityPattern sparsity(owned, owned, relevant, comm);
+      make_sparsity(sparsity);
+      op->for_each_block([&](const std::vector<types::global_dof_index> &rows,
+                             const std::vector<types::global_dof_index> &columns,
+                             const FullMatrix<double> &) {
+        constraints.add_entries_local_to_global(rows, columns, sparsity, false);
+      });
+      sparsity.compress();
+      coupled_matrix.reinit(sparsity);
+      coupled_matrix.add(1.0, J);
+      op->for_each_block([&](const std::vector<types::global_dof_index> &rows,
+                             const std::vector<types::global_dof_index> &columns,
+                             const FullMatrix<double>                   &block) {
+        constraints.distribute_local_to_global(block, rows, columns, coupled_matrix);
+      });
+      coupled_matrix.compress(VectorOperation::add);
+
+      coupled_control = std::make_unique<SolverControl>(1, 0);
+      coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+        *coupled_control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
+      coupled_solver->initialize(coupled_matrix);
+      factorisation_stale  = false;
+      factorisation_time   = clock.wall_time();
+      extra_iteration_time = 0;
+      ++statistics_.factorisations;
+      statistics_.nonzeros = coupled_matrix.n_nonzero_elements();
+    }
+
+
+
+    void
+    AddedOperatorSolver::solve_by_gmres(const TrilinosWrappers::SparseMatrix &J,
+                                        VectorType                           &update,
+                                        const VectorType                     &rhs,
+                                        const VectorType                     &iterate,
+                                        const double                          time)
+    {
+      bool fresh = false; // the factorisation is of this very system
+      // after a solve whose old factorisation failed, this one does not try it either
+      const bool after_failure = last_stale_solve_failed;
+      last_stale_solve_failed  = false;
+      if (factorisation_stale || !coupled_solver || after_failure)
+        {
+          factorise(J);
+          fresh = true;
+        }
+
+      const auto op_function = [&](VectorType &dst, const VectorType &src) {
+        J.vmult(dst, src);
+        apply_operator(dst, src);
+      };
+      const auto preconditioner = [&](VectorType &dst, const VectorType &src) {
+        coupled_solver->solve(dst, src);
+      };
+      // The tolerance is relative to the size of the equations, ||(J + L) x|| at the step's
+      // start iterate, not to the right-hand side, which tends to zero as the flow settles
+      // (the extrapolated start is then almost the solution)
+      VectorType &x   = work[2];
+      VectorType &lhs = work[3];
+      x               = iterate;
+      op_function(lhs, x);
+      const double tolerance =
+        settings.relative_tolerance * std::max(lhs.l2_norm(), rhs.l2_norm());
+
+      const bool automatic = settings.refactorisation_iterations == 0;
+      Timer      solve_clock;
+      while (true)
+        {
+          // With the automatic rule, a solve with an old factorisation stops when its
+          // iterations would cost more than three new factorisations (and is then
+          // repeated with a new one)
+          unsigned int limit = settings.max_iterations;
+          if (automatic && !fresh && iteration_time_estimate > 0)
+            limit = std::min<unsigned int>(limit,
+                                           iterations_after_factorisation + 1 +
+                                             3 * factorisation_time / iteration_time_estimate);
+          SolverControl           control(limit, tolerance);
+          SolverGMRES<VectorType> gmres(control,
+                                        SolverGMRES<VectorType>::AdditionalData(limit + 2,
+                                                                                true));
+          update = 0;
+          try
+            {
+              solve_clock.restart();
+              TimerOutput::Scope scope(timer, "fluid: GMRES on J + L");
+              gmres.solve(make_function_operator<VectorType>(op_function),
+                          update,
+                          rhs,
+                          make_function_operator<VectorType>(preconditioner));
+              last_linear_iterations = control.last_step();
+              break;
+            }
+          catch (const SolverControl::NoConvergence &e)
+            {
+              if (fresh)
+                throw RunAborted(
+                  "fluid: GMRES on the system with the added operator (the semi-implicit "
+                  "coupling) did not converge in " +
+                  std::to_string(e.last_step) +
+                  " iterations with a fresh factorisation "
+                  "(residual " +
+                  std::to_string(e.last_residual) + ") at t = " + std::to_string(time));
+              // the factorisation is too old: renew it and try once more
+              factorise(J);
+              fresh                   = true;
+              last_stale_solve_failed = true;
+              continue;
+            }
+        }
+      ++statistics_.solves;
+      statistics_.iterations += last_linear_iterations;
+      statistics_.max_iterations = std::max(statistics_.max_iterations, last_linear_iterations);
+      // When to factorise again: after a fixed number of iterations, or (automatic) when
+      // the iterations the solves took beyond those of the first solve after the
+      // factorisation have cost as much as the factorisation did
+      if (last_linear_iterations > 0)
+        iteration_time_estimate = solve_clock.wall_time() / last_linear_iterations;
+      if (fresh)
+        iterations_after_factorisation = last_linear_iterations;
+      else
+        extra_iteration_time +=
+          iteration_time_estimate *
+          (double(last_linear_iterations) - double(iterations_after_factorisation));
+      if (automatic ? extra_iteration_time > factorisation_time :
+                      last_linear_iterations > settings.refactorisation_iterations)
+        factorisation_stale = true;
+    }
+  } // namespace lac
+} // namespace ifem
