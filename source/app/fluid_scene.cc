@@ -6,9 +6,8 @@
 #include <ifem/base/step_agreement.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/app/fluid_scene.h>
+#include <ifem/app/scene_output.h>
 #include <ifem/fluid/fluid_setup.h>
-#include <ifem/io/csv_table.h>
-#include <ifem/io/output_series.h>
 #include <ifem/app/timed_run.h>
 
 #include <cmath>
@@ -83,6 +82,40 @@ namespace ifem
 
 
 
+    /** What one cycle of the scene works with. */
+    template <int dim>
+    struct FluidScene<dim>::Run
+    {
+      Run(const SceneParameters &scene,
+          const MPI_Comm         comm,
+          TimerOutput           &timer,
+          const bool             last_cycle)
+        : output(scene, comm, timer, last_cycle) // only the last cycle writes files
+        , series(output.add_series(scene.output_name))
+      {
+      }
+
+      std::unique_ptr<fluid::NavierStokes<dim>> fluid;
+      SceneOutput<dim>                          output;
+      const unsigned int                        series;
+      std::unique_ptr<io::CSVTable>             csv;    ///< the functionals over time
+      std::vector<double>                       values; ///< the functionals' last values
+
+      /** A record of the flow at @p t. */
+      void
+      write(const double t, const unsigned int degree)
+      {
+        if (!output.writes_records())
+          return;
+        DataOut<dim> data_out;
+        data_out.attach_dof_handler(fluid->get_dof_handler());
+        fluid->attach_output(data_out);
+        output.write(series, data_out, fluid->get_mapping(), degree, t);
+      }
+    };
+
+
+
     template <int dim>
     void
     FluidScene<dim>::run_cycle(const unsigned int cycle, TimerOutput &timer)
@@ -94,73 +127,37 @@ namespace ifem
       if (scene.refine_mesh)
         triangulation.refine_global(cycle);
 
+      Run run(scene, mpi_communicator, timer, cycle + 1 == scene.convergence_cycles);
       boundary_conditions.set_time(scene.start_time);
-      fluid::NavierStokes<dim> fluid(triangulation,
-                                     fluid_parameters,
-                                     boundary_conditions,
-                                     timer);
+      run.fluid = std::make_unique<fluid::NavierStokes<dim>>(triangulation,
+                                                             fluid_parameters,
+                                                             boundary_conditions,
+                                                             timer);
+      fluid::NavierStokes<dim> &fluid = *run.fluid;
       fluid.setup(scene.start_time);
-      fluid::apply_initial_velocity(fluid, fluid_parameters, boundary_conditions, scene.start_time);
+      fluid::apply_initial_velocity(fluid,
+                                    fluid_parameters,
+                                    boundary_conditions,
+                                    scene.start_time);
 
       const bool steady = fluid_parameters.time_scheme == fluid::TimeScheme::steady;
       pcout << fluid::describe_fluid(fluid,
-                              fluid_parameters,
-                              triangulation,
-                              boundary_conditions,
-                              scene.convergence_cycles > 1 ?
-                                "Fluid (cycle " + std::to_string(cycle) + ")" :
-                                "Fluid");
-
-      // Output: only the last cycle writes files
-      const bool         last_cycle = cycle + 1 == scene.convergence_cycles;
-      const std::string &dir        = scene.output_directory;
-      const bool         is_root    = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
-      io::OutputSeries   series(dir,
-                              scene.output_name,
-                              mpi_communicator,
-                              scene.xdmf_output ? io::OutputSeries::Format::xdmf :
-                                                    io::OutputSeries::Format::vtu);
-      auto               write_vtu = [&](const double t) {
-        if (!last_cycle || scene.output_interval == 0)
-          return;
-        TimerOutput::Scope scope(timer, "output: VTU");
-        DataOut<dim>       data_out;
-        data_out.attach_dof_handler(fluid.get_dof_handler());
-        fluid.attach_output(data_out);
-        const unsigned int sub =
-          scene.subdivisions ? scene.subdivisions : fluid_parameters.velocity_degree;
-        data_out.build_patches(fluid.get_mapping(), sub, DataOut<dim>::curved_inner_cells);
-        series.write(data_out, t);
-      };
+                                     fluid_parameters,
+                                     triangulation,
+                                     boundary_conditions,
+                                     scene.convergence_cycles > 1 ?
+                                       "Fluid (cycle " + std::to_string(cycle) + ")" :
+                                       "Fluid");
 
       std::vector<std::string> columns = {"time"};
       for (const auto &c : functionals.columns())
         columns.push_back(c);
-      io::CSVTable        csv(dir + "/" + scene.output_name + "_functionals.csv",
-                       columns,
-                       last_cycle && is_root && !functionals.empty());
-      std::vector<double> values;
-      auto                record_functionals = [&](const double t) {
-        if (functionals.empty())
-          return;
-        TimerOutput::Scope scope(timer, "fluid: functionals");
-        values = functionals.evaluate(fluid, fluid_parameters.density);
-        std::vector<double> row = {t};
-        row.insert(row.end(), values.begin(), values.end());
-        csv.add_row(row);
-      };
-      auto print_functionals = [&]() {
-        if (functionals.empty())
-          return;
-        const auto names = functionals.columns();
-        pcout << "  ";
-        for (unsigned int i = 0; i < names.size(); ++i)
-          pcout << names[i] << " = " << std::setprecision(8) << values[i]
-                << (i + 1 < names.size() ? ", " : "\n");
-      };
+      run.csv = run.output.make_table(scene.output_name + "_functionals.csv",
+                                      columns,
+                                      !functionals.empty());
 
-      double       t             = scene.start_time;
-      unsigned int n_steps_taken = 0;
+      const unsigned int degree        = fluid_parameters.velocity_degree;
+      unsigned int       n_steps_taken = 0;
       try
         {
           if (steady)
@@ -170,80 +167,28 @@ namespace ifem
                     << std::setprecision(1) << fluid.last_residual() << std::defaultfloat
                     << (options.print_timing ? " (" + std::to_string(its) + " iterations)" : "")
                     << "\n";
-              record_functionals(t);
-              print_functionals();
-              write_vtu(t);
+              record_functionals(run, fluid.time(), timer);
+              print_functionals(run);
+              run.write(fluid.time(), degree);
             }
           else
             {
-              record_functionals(t);
-              write_vtu(t);
-              const double dt =
-                scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0);
-              const unsigned int n_steps = static_cast<unsigned int>(
-                std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
-              // a failed step is undone on every rank together (StepAgreement)
-              StepAgreement agreement(mpi_communicator,
-                                      scene.agreement_timeout,
-                                      scene.fault_injection);
-              // the fluid starts at the scene's start time
-              for (unsigned int step = 1; step <= n_steps; ++step)
-                {
-                  // the last step ends at the end time; it keeps dt (and a factorisation)
-                  // when it differs from dt by round-off only
-                  const double remaining = scene.end_time - fluid.time();
-                  const double used_dt =
-                    (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
-                  unsigned int its = 0;
-                  {
-                    const auto         start = fluid.get_state();
-                    std::ostringstream label;
-                    label << "the step to t = " << std::setprecision(6)
-                          << fluid.time() + used_dt;
-                    agreement.run([&]() { its = fluid.advance(used_dt); },
-                                  [&]() { fluid.set_state(start); },
-                                  label.str());
-                  }
-                  t = fluid.time();
-                  record_functionals(t);
-                  if (scene.progress_interval &&
-                      (step % scene.progress_interval == 0 || step == n_steps))
-                    {
-                      pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
-                            << std::setprecision(4) << t << "  dt = " << std::setprecision(2)
-                            << used_dt << "  CFL = " << std::fixed << std::setprecision(3)
-                            << fluid.cfl_number(used_dt) << std::scientific
-                            << std::setprecision(2) << "  residual0 = " << fluid.last_residual()
-                            << std::defaultfloat;
-                      if (fluid_parameters.convection == fluid::Convection::newton)
-                        pcout << "  Newton its = " << its;
-                      // iteration counts differ between library versions: not in test output
-                      if (fluid_parameters.linear_solver == fluid::LinearSolver::fgmres &&
-                          options.print_timing)
-                        pcout << "  FGMRES its = " << fluid.linear_iterations();
-                      if (options.print_timing)
-                        pcout << "  wall = " << std::fixed << std::setprecision(1)
-                              << wall_clock.wall_time() << " s" << std::defaultfloat;
-                      pcout << std::endl; // flushed: long runs are followed with tail -f
-                    }
-                  if (scene.output_interval &&
-                      (step % scene.output_interval == 0 || step == n_steps))
-                    write_vtu(t);
-                }
-              n_steps_taken = n_steps;
-              pcout << "  final time " << t << "\n";
-              print_functionals();
+              record_functionals(run, fluid.time(), timer);
+              run.write(fluid.time(), degree);
+              n_steps_taken = run_steps(run, time_step(cycle), wall_clock, timer);
+              pcout << "  final time " << fluid.time() << "\n";
+              print_functionals(run);
             }
         }
       catch (const RunAborted &)
         {
           // the fluid still holds the last accepted state: write it, then stop
-          if (last_cycle && scene.output_interval > 0)
+          if (run.output.writes_records())
             {
-              write_vtu(fluid.time());
+              run.write(fluid.time(), degree);
               pcout << "  run aborted after t = " << fluid.time() << "; the last good state is "
-                    << dir << "/" << scene.output_name << ".pvd, record " << series.size() - 1
-                    << std::endl;
+                    << run.output.directory() << "/" << scene.output_name << ".pvd, record "
+                    << run.output.series(run.series).size() - 1 << std::endl;
             }
           else
             pcout << "  run aborted after t = " << fluid.time() << std::endl;
@@ -256,16 +201,14 @@ namespace ifem
                                                  dim + 1,
                                                  boundary_conditions.constants(),
                                                  "Verification/Exact solution");
-          exact->set_time(t);
+          exact->set_time(fluid.time());
           const auto errors = fluid.errors_against(*exact);
           convergence.add_value("cycle", cycle);
           convergence.add_value("cells", triangulation.n_global_active_cells());
           convergence.add_value("dofs", fluid.n_dofs());
           if (!steady)
             {
-              convergence.add_value("dt",
-                                    scene.time_step /
-                                      (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0));
+              convergence.add_value("dt", time_step(cycle));
               convergence.add_value("steps", n_steps_taken);
             }
           convergence.add_value("u L2", errors[0]);
@@ -278,6 +221,99 @@ namespace ifem
           pcout << "  wall time " << std::fixed << std::setprecision(2)
                 << wall_clock.wall_time() << " s" << std::defaultfloat << "\n";
         }
+    }
+
+
+
+    template <int dim>
+    double
+    FluidScene<dim>::time_step(const unsigned int cycle) const
+    {
+      return scene.time_step / (scene.halve_time_step ? std::pow(2.0, cycle) : 1.0);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    FluidScene<dim>::run_steps(Run &run, const double dt, Timer &wall_clock, TimerOutput &timer)
+    {
+      fluid::NavierStokes<dim> &fluid = *run.fluid;
+      const unsigned int        n_steps =
+        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+      // a failed step is undone on every rank together (StepAgreement)
+      StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
+      // the fluid starts at the scene's start time
+      for (unsigned int step = 1; step <= n_steps; ++step)
+        {
+          // the last step ends at the end time; it keeps dt (and a factorisation)
+          // when it differs from dt by round-off only
+          const double remaining = scene.end_time - fluid.time();
+          const double used_dt =
+            (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
+          unsigned int its = 0;
+          {
+            const auto         start = fluid.get_state();
+            std::ostringstream label;
+            label << "the step to t = " << std::setprecision(6) << fluid.time() + used_dt;
+            agreement.run([&]() { its = fluid.advance(used_dt); },
+                          [&]() { fluid.set_state(start); },
+                          label.str());
+          }
+          const double t = fluid.time();
+          record_functionals(run, t, timer);
+          if (run.output.progress_due(step, n_steps))
+            {
+              pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
+                    << std::setprecision(4) << t << "  dt = " << std::setprecision(2) << used_dt
+                    << "  CFL = " << std::fixed << std::setprecision(3)
+                    << fluid.cfl_number(used_dt) << std::scientific << std::setprecision(2)
+                    << "  residual0 = " << fluid.last_residual() << std::defaultfloat;
+              if (fluid_parameters.convection == fluid::Convection::newton)
+                pcout << "  Newton its = " << its;
+              // iteration counts differ between library versions: not in test output
+              if (fluid_parameters.linear_solver == fluid::LinearSolver::fgmres &&
+                  options.print_timing)
+                pcout << "  FGMRES its = " << fluid.linear_iterations();
+              if (options.print_timing)
+                pcout << "  wall = " << std::fixed << std::setprecision(1)
+                      << wall_clock.wall_time() << " s" << std::defaultfloat;
+              pcout << std::endl; // flushed: long runs are followed with tail -f
+            }
+          if (run.output.output_due(step, n_steps))
+            run.write(t, fluid_parameters.velocity_degree);
+        }
+      return n_steps;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidScene<dim>::record_functionals(Run &run, const double t, TimerOutput &timer) const
+    {
+      if (functionals.empty())
+        return;
+      TimerOutput::Scope scope(timer, "fluid: functionals");
+      run.values              = functionals.evaluate(*run.fluid, fluid_parameters.density);
+      std::vector<double> row = {t};
+      row.insert(row.end(), run.values.begin(), run.values.end());
+      run.csv->add_row(row);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidScene<dim>::print_functionals(const Run &run) const
+    {
+      if (functionals.empty())
+        return;
+      const auto names = functionals.columns();
+      pcout << "  ";
+      for (unsigned int i = 0; i < names.size(); ++i)
+        pcout << names[i] << " = " << std::setprecision(8) << run.values[i]
+              << (i + 1 < names.size() ? ", " : "\n");
     }
 
 

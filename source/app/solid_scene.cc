@@ -2,9 +2,8 @@
 
 #include <ifem/base/input_error.h>
 #include <ifem/base/step_agreement.h>
+#include <ifem/app/scene_output.h>
 #include <ifem/app/solid_scene.h>
-#include <ifem/io/csv_table.h>
-#include <ifem/io/output_series.h>
 #include <ifem/app/timed_run.h>
 #include <ifem/solid/lagrangian_solid.h>
 #include <ifem/solid/structural_solver.h>
@@ -47,22 +46,68 @@ namespace ifem
 
 
 
+    /** What one run of the scene works with. */
+    template <int dim>
+    struct SolidScene<dim>::Run
+    {
+      Run(const SceneParameters &scene, const MPI_Comm comm, TimerOutput &timer)
+        : output(scene, comm, timer)
+        , series(output.add_series("solid"))
+      {
+      }
+
+      std::unique_ptr<solid::LagrangianSolid<dim>>  solid;
+      std::unique_ptr<solid::StructuralSolver<dim>> solver;
+      std::vector<unsigned int>                     tracked; ///< the tracked points' nodes
+      SceneOutput<dim>                              output;
+      const unsigned int                            series;
+      std::unique_ptr<io::CSVTable>                 csv;
+      unsigned int                                  csv_rows = 0;
+
+      /** A row of the tracked points' displacements at @p t (time or load factor). */
+      void
+      record(const double t)
+      {
+        std::vector<double> row = {t};
+        for (const auto n : tracked)
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back(solid->displacement[solid->node_dofs(n)[d]]);
+        csv->add_row(row);
+        ++csv_rows;
+      }
+
+      /** A record of the deformed solid at @p t. */
+      void
+      write(const double t, const unsigned int degree)
+      {
+        if (!output.writes_records())
+          return;
+        DataOut<dim> data_out;
+        data_out.attach_dof_handler(solid->get_dof_handler());
+        solid->attach_output(data_out);
+        const auto mapping = solid->deformed_mapping();
+        output.write(series, data_out, *mapping, degree, t);
+      }
+    };
+
+
+
     template <int dim>
     void
     SolidScene<dim>::run(TimerOutput &timer)
     {
-      Timer                                        wall_clock;
-      std::unique_ptr<solid::LagrangianSolid<dim>> solid_ptr;
+      Timer wall_clock;
+      Run   run(scene, mpi_communicator, timer);
       {
         TimerOutput::Scope scope(timer, "solid: setup");
-        solid_ptr = std::make_unique<solid::LagrangianSolid<dim>>(grid,
+        run.solid = std::make_unique<solid::LagrangianSolid<dim>>(grid,
                                                                   material_parameters,
                                                                   solid_parameters.degree,
                                                                   mpi_communicator);
       }
-      solid::LagrangianSolid<dim> &solid = *solid_ptr;
+      solid::LagrangianSolid<dim> &solid = *run.solid;
       solid.time                         = scene.start_time;
-      solid::StructuralSolver<dim> solver(solid, solid_parameters);
+      run.solver = std::make_unique<solid::StructuralSolver<dim>>(solid, solid_parameters);
 
       const auto h = solid.cell_size_range();
       pcout << "Solid: " << solid.get_triangulation().n_active_cells() << " cells, "
@@ -73,61 +118,18 @@ namespace ifem
             << "  cell diameters " << std::setprecision(4) << h.first << " ... " << h.second
             << ", analysis: " << (solid_parameters.dynamic ? "dynamic" : "static") << "\n";
 
-      std::vector<unsigned int> tracked;
-      std::vector<std::string>  columns = {solid_parameters.dynamic ? "time" : "load factor"};
+      std::vector<std::string> columns = {solid_parameters.dynamic ? "time" : "load factor"};
       for (const auto &p : solid_parameters.tracked_points)
         {
           Point<dim> X;
           for (unsigned int d = 0; d < dim; ++d)
             X[d] = p[d];
-          tracked.push_back(solid.node_at(X, "Solid/Tracked points"));
-          const std::string label = std::to_string(tracked.size() - 1);
+          run.tracked.push_back(solid.node_at(X, "Solid/Tracked points"));
+          const std::string label = std::to_string(run.tracked.size() - 1);
           for (unsigned int d = 0; d < dim; ++d)
             columns.push_back(std::string("u_") + "xyz"[d] + "(" + label + ")");
         }
-
-      const std::string &dir      = scene.output_directory;
-      const bool         is_root  = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
-      unsigned int       csv_rows = 0;
-      io::CSVTable       csv(dir + "/solid_points.csv", columns, is_root && !tracked.empty());
-      auto               record = [&](const double t) {
-        std::vector<double> row = {t};
-        for (const auto n : tracked)
-          for (unsigned int d = 0; d < dim; ++d)
-            row.push_back(solid.displacement[solid.node_dofs(n)[d]]);
-        csv.add_row(row);
-        ++csv_rows;
-      };
-      auto print_tracked = [&]() {
-        for (unsigned int i = 0; i < tracked.size(); ++i)
-          {
-            pcout << "  point " << i << " (" << solid.reference_node(tracked[i]) << "): u =";
-            for (unsigned int d = 0; d < dim; ++d)
-              pcout << ' ' << std::setprecision(6)
-                    << solid.displacement[solid.node_dofs(tracked[i])[d]];
-            pcout << "\n";
-          }
-      };
-
-      io::OutputSeries series(dir,
-                              "solid",
-                              mpi_communicator,
-                              scene.xdmf_output ? io::OutputSeries::Format::xdmf :
-                                                  io::OutputSeries::Format::vtu);
-      auto             write_vtu = [&](const double t) {
-        if (scene.output_interval == 0)
-          return;
-        TimerOutput::Scope scope(timer, "output: VTU");
-        DataOut<dim>       data_out;
-        data_out.attach_dof_handler(solid.get_dof_handler());
-        solid.attach_output(data_out);
-        const auto mapping = solid.deformed_mapping();
-        data_out.build_patches(*mapping,
-                               scene.subdivisions ? scene.subdivisions :
-                                                                solid_parameters.degree,
-                               DataOut<dim>::curved_inner_cells);
-        series.write(data_out, t);
-      };
+      run.csv = run.output.make_table("solid_points.csv", columns, !run.tracked.empty());
 
       Vector<double> last_good; // static: the state of the last converged load step
       // a failed step is undone on every rank together (StepAgreement)
@@ -135,88 +137,9 @@ namespace ifem
       try
         {
           if (!solid_parameters.dynamic)
-            {
-              record(0);
-              for (unsigned int s = 1; s <= solid_parameters.load_steps; ++s)
-                {
-                  const double load = double(s) / solid_parameters.load_steps;
-                  last_good         = solid.displacement;
-                  solid.time_label  = "load factor";
-                  solid.time        = load;
-                  unsigned int its  = 0;
-                  {
-                    TimerOutput::Scope scope(timer, "solid: static Newton");
-                    // undone below: the displacement of the last converged load step
-                    agreement.run([&]() { its = solver.solve_static(load); },
-                                  []() {},
-                                  "the load step to load factor " + std::to_string(load));
-                  }
-                  record(load);
-                  pcout << "  load step " << s << "/" << solid_parameters.load_steps
-                        << ": Newton converged";
-                  // the round-off floor and iteration counts differ between machines
-                  if (options.print_timing)
-                    pcout << ", relative residual " << std::scientific << std::setprecision(1)
-                          << solver.last_residual() << std::defaultfloat << " (" << its
-                          << " iterations)";
-                  pcout << std::endl;
-                }
-              write_vtu(1);
-            }
+            run_static(run, agreement, last_good, timer);
           else
-            {
-              {
-                TimerOutput::Scope scope(timer, "solid: dynamics");
-                solver.initialise_dynamics();
-              }
-              record(solid.time);
-              write_vtu(solid.time);
-              const double       dt      = scene.time_step;
-              const unsigned int n_steps = static_cast<unsigned int>(
-                std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
-              for (unsigned int step = 1; step <= n_steps; ++step)
-                {
-                  unsigned int its = 0;
-                  {
-                    TimerOutput::Scope   scope(timer, "solid: dynamics");
-                    const Vector<double> u = solid.displacement, v = solid.velocity,
-                                         a  = solver.acceleration();
-                    const double       time = solid.time;
-                    std::ostringstream label;
-                    label << "the step to t = " << std::setprecision(6) << time + dt;
-                    agreement.run([&]() { its = solver.advance(dt); },
-                                  [&]() {
-                                    solid.displacement = u;
-                                    solid.velocity     = v;
-                                    solver.set_acceleration(a);
-                                    solid.time = time;
-                                  },
-                                  label.str());
-                  }
-                  record(solid.time);
-                  if (scene.progress_interval &&
-                      (step % scene.progress_interval == 0 || step == n_steps))
-                    {
-                      pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
-                            << std::setprecision(4) << solid.time
-                            << "  dt = " << std::setprecision(2) << dt;
-                      if (!tracked.empty())
-                        pcout << "  u(0) = " << std::setprecision(4)
-                              << solid.displacement[solid.node_dofs(tracked[0])[0]] << ", "
-                              << solid.displacement[solid.node_dofs(tracked[0])[1]];
-                      pcout << std::defaultfloat;
-                      if (options.print_timing)
-                        pcout << "  Newton its = " << its << "  wall = " << std::fixed
-                              << std::setprecision(1) << wall_clock.wall_time() << " s"
-                              << std::defaultfloat;
-                      pcout << std::endl;
-                    }
-                  if (scene.output_interval &&
-                      (step % scene.output_interval == 0 || step == n_steps))
-                    write_vtu(solid.time);
-                }
-              pcout << "  final time " << std::setprecision(6) << solid.time << "\n";
-            }
+            run_dynamic(run, agreement, wall_clock, timer);
         }
       catch (const RunAborted &)
         {
@@ -224,21 +147,129 @@ namespace ifem
           if (!solid_parameters.dynamic)
             {
               solid.displacement = last_good;
-              solid.time         = double(csv_rows - 1) / solid_parameters.load_steps;
+              solid.time         = double(run.csv_rows - 1) / solid_parameters.load_steps;
             }
-          write_vtu(solid.time);
+          run.write(solid.time, solid_parameters.degree);
           pcout << "  run stopped after " << solid.time_label << " = " << std::setprecision(6)
                 << solid.time;
           if (scene.output_interval)
-            pcout << "; the last good state is record " << series.size() - 1 << " of " << dir
-                  << "/solid.pvd";
+            pcout << "; the last good state is record "
+                  << run.output.series(run.series).size() - 1 << " of "
+                  << run.output.directory() << "/solid.pvd";
           pcout << std::endl;
           throw;
         }
-      print_tracked();
+      for (unsigned int i = 0; i < run.tracked.size(); ++i)
+        {
+          pcout << "  point " << i << " (" << solid.reference_node(run.tracked[i]) << "): u =";
+          for (unsigned int d = 0; d < dim; ++d)
+            pcout << ' ' << std::setprecision(6)
+                  << solid.displacement[solid.node_dofs(run.tracked[i])[d]];
+          pcout << "\n";
+        }
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
               << " s" << std::defaultfloat << "\n";
+    }
+
+
+
+    template <int dim>
+    void
+    SolidScene<dim>::run_static(Run            &run,
+                                StepAgreement  &agreement,
+                                Vector<double> &last_good,
+                                TimerOutput    &timer)
+    {
+      solid::LagrangianSolid<dim> &solid = *run.solid;
+      run.record(0);
+      for (unsigned int s = 1; s <= solid_parameters.load_steps; ++s)
+        {
+          const double load = double(s) / solid_parameters.load_steps;
+          last_good         = solid.displacement;
+          solid.time_label  = "load factor";
+          solid.time        = load;
+          unsigned int its  = 0;
+          {
+            TimerOutput::Scope scope(timer, "solid: static Newton");
+            // undone by the caller: the displacement of the last converged load step
+            agreement.run([&]() { its = run.solver->solve_static(load); },
+                          []() {},
+                          "the load step to load factor " + std::to_string(load));
+          }
+          run.record(load);
+          pcout << "  load step " << s << "/" << solid_parameters.load_steps
+                << ": Newton converged";
+          // the round-off floor and iteration counts differ between machines
+          if (options.print_timing)
+            pcout << ", relative residual " << std::scientific << std::setprecision(1)
+                  << run.solver->last_residual() << std::defaultfloat << " (" << its
+                  << " iterations)";
+          pcout << std::endl;
+        }
+      run.write(1, solid_parameters.degree);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidScene<dim>::run_dynamic(Run           &run,
+                                 StepAgreement &agreement,
+                                 Timer         &wall_clock,
+                                 TimerOutput   &timer)
+    {
+      solid::LagrangianSolid<dim>  &solid  = *run.solid;
+      solid::StructuralSolver<dim> &solver = *run.solver;
+      {
+        TimerOutput::Scope scope(timer, "solid: dynamics");
+        solver.initialise_dynamics();
+      }
+      run.record(solid.time);
+      run.write(solid.time, solid_parameters.degree);
+      const double       dt = scene.time_step;
+      const unsigned int n_steps =
+        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+      for (unsigned int step = 1; step <= n_steps; ++step)
+        {
+          unsigned int its = 0;
+          {
+            TimerOutput::Scope   scope(timer, "solid: dynamics");
+            const Vector<double> u = solid.displacement, v = solid.velocity,
+                                 a  = solver.acceleration();
+            const double       time = solid.time;
+            std::ostringstream label;
+            label << "the step to t = " << std::setprecision(6) << time + dt;
+            agreement.run([&]() { its = solver.advance(dt); },
+                          [&]() {
+                            solid.displacement = u;
+                            solid.velocity     = v;
+                            solver.set_acceleration(a);
+                            solid.time = time;
+                          },
+                          label.str());
+          }
+          run.record(solid.time);
+          if (run.output.progress_due(step, n_steps))
+            {
+              pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
+                    << std::setprecision(4) << solid.time << "  dt = " << std::setprecision(2)
+                    << dt;
+              if (!run.tracked.empty())
+                pcout << "  u(0) = " << std::setprecision(4)
+                      << solid.displacement[solid.node_dofs(run.tracked[0])[0]] << ", "
+                      << solid.displacement[solid.node_dofs(run.tracked[0])[1]];
+              pcout << std::defaultfloat;
+              if (options.print_timing)
+                pcout << "  Newton its = " << its << "  wall = " << std::fixed
+                      << std::setprecision(1) << wall_clock.wall_time() << " s"
+                      << std::defaultfloat;
+              pcout << std::endl;
+            }
+          if (run.output.output_due(step, n_steps))
+            run.write(solid.time, solid_parameters.degree);
+        }
+      pcout << "  final time " << std::setprecision(6) << solid.time << "\n";
     }
 
 

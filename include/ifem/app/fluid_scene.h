@@ -33,10 +33,29 @@ namespace ifem
       run();
 
     private:
+      struct Run;
+
+      /** One run on the mesh of @p cycle (refined @p cycle times if Verification says so). */
       void
       run_cycle(const unsigned int cycle);
       void
       run_cycle(const unsigned int cycle, TimerOutput &timer);
+
+      /** The time step of @p cycle (halved each cycle if Verification says so). */
+      double
+      time_step(const unsigned int cycle) const;
+
+      /** The time steps to the end time; returns their number. */
+      unsigned int
+      run_steps(Run &run, const double dt, Timer &wall_clock, TimerOutput &timer);
+
+      /** A row of the functionals at @p t in the CSV table. */
+      void
+      record_functionals(Run &run, const double t, TimerOutput &timer) const;
+
+      /** The functionals' last values, on one line. */
+      void
+      print_functionals(const Run &run) const;
 
       const SceneParameters         &scene;
       const RunOptions              &options;

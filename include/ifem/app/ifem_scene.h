@@ -4,13 +4,19 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <ifem/app/run_options.h>
+#include <ifem/app/scene_output.h>
+#include <ifem/app/scene_parameters.h>
+
 #include <ifem/base/grid_description.h>
 #include <ifem/coupling/coupling_parameters.h>
 #include <ifem/fluid/boundary_conditions.h>
 #include <ifem/fluid/fluid_parameters.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/ifem/explicit_coupling_bound.h>
 #include <ifem/ifem/ifem_parameters.h>
-#include <ifem/app/run_options.h>
-#include <ifem/app/scene_parameters.h>
+#include <ifem/ifem/ifem_solver.h>
+#include <ifem/ifem/solid_quantities.h>
 #include <ifem/solid/materials/material_parameters.h>
 #include <ifem/solid/solid_parameters.h>
 
@@ -37,8 +43,77 @@ namespace ifem
       run();
 
     private:
+      struct Model;
+
+      /** The maxima over the steps of the power and momentum identities' mismatches. */
+      struct IdentityMismatch
+      {
+        double power    = 0; ///< |F.v_s - b.v| / |F.v_s|
+        double momentum = 0; ///< |sum_J b_J - sum_I F_I| / |sum_I F_I|
+
+        /** Takes in the last step of @p solver. */
+        void
+        add(const IFEMSolver<dim> &solver);
+      };
+
+      /** The indices of the output series (SceneOutput::add_series()). */
+      static constexpr unsigned int fluid_series = 0, solid_series = 1, particle_series = 2;
+
+      /** Builds, runs and reports on one run. */
       void
       run(TimerOutput &timer);
+
+      /**
+       * Builds the fluid, the solid, the coupling and the IFEM solver, and prints their
+       * start-up lines.
+       */
+      void
+      build(Model &model, TimerOutput &timer);
+
+      /**
+       * The time step (Time/Time step, or from the explicit coupling's bound), after the
+       * estimates of the bound and the sign-flip eigenvalue and the start-up report on the
+       * coupling; refuses (InputError) an explicit coupling that they show unstable.
+       */
+      double
+      choose_time_step(Model &model, TimerOutput &timer);
+
+      /** The guard of the explicit coupling: InputError naming the way out. */
+      void
+      check_explicit_time_step(const ExplicitCouplingBound &bound, const double dt) const;
+
+      /** The time loop, from the start or a checkpoint, with its output and reports. */
+      void
+      run_steps(Model &model, const double dt, Timer &wall_clock, TimerOutput &timer);
+
+      /**
+       * Continues from the checkpoint (Checkpoint/Resume): the solver's state and the
+       * output series; returns the step it was written after.
+       */
+      unsigned int
+      resume(IFEMSolver<dim>           &solver,
+             SceneOutput<dim>          &output,
+             const std::vector<double> &signature);
+
+      /** The progress line after @p step of size @p dt. */
+      void
+      print_progress(const unsigned int              step,
+                     const double                    dt,
+                     const fluid::NavierStokes<dim> &fluid,
+                     const SolidQuantities<dim>     &quantities,
+                     const std::vector<double>      &qoi,
+                     const Timer                    &wall_clock);
+
+      /** Writes the fields of Output/Fields as a record of their series. */
+      void
+      write_fields(Model &model, SceneOutput<dim> &output) const;
+
+      /** The closing lines: the identities, the semi-implicit solves, the wall time. */
+      void
+      print_summary(const fluid::NavierStokes<dim> &fluid,
+                    const IdentityMismatch         &mismatch,
+                    const Timer                    &wall_clock,
+                    const unsigned int              n_steps);
 
       const SceneParameters         &scene;
       const RunOptions              &options;

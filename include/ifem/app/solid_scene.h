@@ -4,7 +4,10 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <deal.II/lac/vector.h>
+
 #include <ifem/base/grid_description.h>
+#include <ifem/base/step_agreement.h>
 #include <ifem/app/run_options.h>
 #include <ifem/app/scene_parameters.h>
 #include <ifem/solid/materials/material_parameters.h>
@@ -32,8 +35,22 @@ namespace ifem
       run();
 
     private:
+      struct Run;
+
+      /** Builds the solid and its solver, runs the analysis, reports. */
       void
       run(TimerOutput &timer);
+
+      /** The load steps of the static analysis; @p last_good: the last converged state. */
+      void
+      run_static(Run            &run,
+                 StepAgreement  &agreement,
+                 Vector<double> &last_good,
+                 TimerOutput    &timer);
+
+      /** The time steps of the dynamic analysis. */
+      void
+      run_dynamic(Run &run, StepAgreement &agreement, Timer &wall_clock, TimerOutput &timer);
 
       const SceneParameters    &scene;
       const RunOptions         &options;
