@@ -39,11 +39,25 @@ if(_setup_command)
   endif()
 endif()
 
-execute_process(COMMAND ${_command}
-  WORKING_DIRECTORY ${WORKDIR}
-  OUTPUT_FILE ${WORKDIR}/output
-  ERROR_FILE ${WORKDIR}/output
-  RESULT_VARIABLE _status)
+if(NPROC EQUAL 0)
+  execute_process(COMMAND ${_command}
+    WORKING_DIRECTORY ${WORKDIR}
+    OUTPUT_FILE ${WORKDIR}/output
+    ERROR_FILE ${WORKDIR}/output
+    RESULT_VARIABLE _status)
+else()
+  # mpirun forwards a rank's stdout and stderr through separate pipes, so their lines
+  # interleave differently from run to run; what a run writes to stderr (the final error
+  # message) is compared after its stdout
+  execute_process(COMMAND ${_command}
+    WORKING_DIRECTORY ${WORKDIR}
+    OUTPUT_FILE ${WORKDIR}/stdout
+    ERROR_FILE ${WORKDIR}/stderr
+    RESULT_VARIABLE _status)
+  file(READ ${WORKDIR}/stdout _stdout)
+  file(READ ${WORKDIR}/stderr _stderr)
+  file(WRITE ${WORKDIR}/output "${_stdout}${_stderr}")
+endif()
 
 file(READ ${WORKDIR}/output _output)
 if(NOT "${_status}" STREQUAL "${EXIT}")

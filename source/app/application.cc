@@ -46,18 +46,12 @@ namespace ifem
       declare_all(ParameterHandler &prm)
       {
         SceneParameters::declare_parameters(prm);
-        prm.enter_subsection("Fluid grid");
-        GridDescription::declare_parameters(prm, "hyper_cube", "0 : 1 : true", 3);
-        prm.leave_subsection();
+        GridDescription::declare_parameters(prm, "Fluid grid", "hyper_cube", "0 : 1 : true", 3);
         fluid::FluidParameters::declare_parameters(prm);
         fluid::BoundaryConditions<2>::declare_parameters(prm);
         fluid::FlowFunctionals<2>::declare_parameters(prm);
-        prm.enter_subsection("Solid grid");
-        GridDescription::declare_parameters(prm,
-                                            "subdivided_hyper_rectangle",
-                                            "8, 2 : 0, 0 : 1, 0.25 : true",
-                                            0);
-        prm.leave_subsection();
+        GridDescription::declare_parameters(
+          prm, "Solid grid", "subdivided_hyper_rectangle", "8, 2 : 0, 0 : 1, 0.25 : true", 0);
         solid::MaterialParameters::declare_parameters(prm);
         solid::SolidParameters::declare_parameters(prm);
         coupling::CouplingParameters::declare_parameters(prm);
@@ -142,66 +136,152 @@ namespace ifem
 
 
 
+    namespace
+    {
+      /** What the command line asks for. */
+      struct CommandLine
+      {
+        enum class Action
+        {
+          run,
+          help,
+          print_parameters,
+          error ///< the message is printed; exit status 1
+        };
+        Action                   action = Action::run;
+        RunOptions               options;
+        std::string              scene_file;
+        std::vector<std::string> overrides; ///< --set S/E=value
+      };
+
+      /** Reads the options; prints the messages of a bad command line on rank 0. */
+      CommandLine
+      parse_command_line(int argc, char **argv, const bool is_root)
+      {
+        CommandLine command;
+        auto        fail = [&](const std::string &message) {
+          if (is_root)
+            std::cerr << message;
+          command.action = CommandLine::Action::error;
+          return command;
+        };
+        for (int i = 1; i < argc; ++i)
+          {
+            const std::string arg = argv[i];
+            if (arg == "-h" || arg == "--help")
+              {
+                command.action = CommandLine::Action::help;
+                return command;
+              }
+            else if (arg == "-p" || arg == "--print-parameters")
+              {
+                command.action = CommandLine::Action::print_parameters;
+                return command;
+              }
+            else if (arg == "-s" || arg == "--set")
+              {
+                if (i + 1 >= argc)
+                  return fail("ifem: " + arg + " needs Subsection/Entry=value\n");
+                command.overrides.emplace_back(argv[++i]);
+              }
+            else if (arg == "--no-timing")
+              command.options.print_timing = false;
+            else if (!arg.empty() && arg[0] == '-')
+              return fail("ifem: unknown option '" + arg + "'\n" + usage);
+            else if (command.scene_file.empty())
+              command.scene_file = arg;
+            else
+              return fail("ifem: only one scene file, got '" + command.scene_file + "' and '" +
+                          arg + "'\n");
+          }
+        if (command.scene_file.empty())
+          return fail(usage);
+        return command;
+      }
+
+      /**
+       * Writes every parameter of the run to <output directory>/parameters_used.prm (rank 0;
+       * an InputError naming Output/Directory on every rank if that fails).
+       */
+      void
+      write_parameters_used(ParameterHandler      &prm,
+                            const SceneParameters &scene,
+                            const std::string     &scene_file,
+                            const bool             is_root)
+      {
+        std::string output_error;
+        if (is_root)
+          {
+            try
+              {
+                std::filesystem::create_directories(scene.output_directory);
+                std::ofstream used(scene.output_directory + "/parameters_used.prm");
+                if (!used.good())
+                  throw std::runtime_error("cannot write parameters_used.prm");
+                used << "# Parameters of the run of " << scene_file << " (all entries)\n";
+                prm.print_parameters(used, ParameterHandler::ShortPRM);
+              }
+            catch (const std::exception &e)
+              {
+                output_error = "Output/Directory: cannot write into '" +
+                               scene.output_directory + "': " + e.what();
+              }
+          }
+        output_error = Utilities::MPI::broadcast(MPI_COMM_WORLD, output_error, 0);
+        IFEM_CHECK_INPUT(output_error.empty(), output_error);
+      }
+
+      /** Builds the scene of Scene/Kind and Scene/Dimension and runs it. */
+      void
+      run_scene(ParameterHandler &prm, const SceneParameters &scene, const RunOptions &options)
+      {
+        if (scene.kind == "ifem")
+          {
+            if (scene.dimension == 2)
+              IFEMScene<2>(prm, scene, options).run();
+            else
+              IFEMScene<3>(prm, scene, options).run();
+          }
+        else if (scene.kind == "solid")
+          {
+            if (scene.dimension == 2)
+              SolidScene<2>(prm, scene, options).run();
+            else
+              SolidScene<3>(prm, scene, options).run();
+          }
+        else if (scene.dimension == 2)
+          FluidScene<2>(prm, scene, options).run();
+        else
+          FluidScene<3>(prm, scene, options).run();
+      }
+    } // namespace
+
+
+
     int
     run_application(int argc, char **argv)
     {
-      const bool               is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-      RunOptions               options;
-      std::string              scene_file;
-      std::vector<std::string> overrides;
-
+      const bool       is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
       ParameterHandler prm;
       declare_all(prm);
 
-      for (int i = 1; i < argc; ++i)
+      const CommandLine command = parse_command_line(argc, argv, is_root);
+      switch (command.action)
         {
-          const std::string arg = argv[i];
-          if (arg == "-h" || arg == "--help")
-            {
-              if (is_root)
-                std::cout << usage;
-              return 0;
-            }
-          else if (arg == "-p" || arg == "--print-parameters")
-            {
-              if (is_root)
-                prm.print_parameters(std::cout, ParameterHandler::PRM);
-              return 0;
-            }
-          else if (arg == "-s" || arg == "--set")
-            {
-              if (i + 1 >= argc)
-                {
-                  if (is_root)
-                    std::cerr << "ifem: " << arg << " needs Subsection/Entry=value\n";
-                  return 1;
-                }
-              overrides.emplace_back(argv[++i]);
-            }
-          else if (arg == "--no-timing")
-            options.print_timing = false;
-          else if (!arg.empty() && arg[0] == '-')
-            {
-              if (is_root)
-                std::cerr << "ifem: unknown option '" << arg << "'\n" << usage;
-              return 1;
-            }
-          else if (scene_file.empty())
-            scene_file = arg;
-          else
-            {
-              if (is_root)
-                std::cerr << "ifem: only one scene file, got '" << scene_file << "' and '"
-                          << arg << "'\n";
-              return 1;
-            }
+          case CommandLine::Action::help:
+            if (is_root)
+              std::cout << usage;
+            return 0;
+          case CommandLine::Action::print_parameters:
+            if (is_root)
+              prm.print_parameters(std::cout, ParameterHandler::PRM);
+            return 0;
+          case CommandLine::Action::error:
+            return 1;
+          case CommandLine::Action::run:
+            break;
         }
-      if (scene_file.empty())
-        {
-          if (is_root)
-            std::cerr << usage;
-          return 1;
-        }
+      const std::string &scene_file = command.scene_file;
 
       try
         {
@@ -212,7 +292,7 @@ namespace ifem
           try
             {
               parse_scene_file(prm, scene_file, 0);
-              for (const auto &o : overrides)
+              for (const auto &o : command.overrides)
                 prm.parse_input_from_string(override_as_prm(o), "--set " + o);
             }
           catch (const ExceptionBase &e)
@@ -222,47 +302,9 @@ namespace ifem
 
           SceneParameters scene;
           scene.parse_parameters(prm);
-
-          // write the parameters used next to the output (rank 0; all ranks learn the outcome)
-          std::string output_error;
-          if (is_root)
-            {
-              try
-                {
-                  std::filesystem::create_directories(scene.output_directory);
-                  std::ofstream used(scene.output_directory + "/parameters_used.prm");
-                  if (!used.good())
-                    throw std::runtime_error("cannot write parameters_used.prm");
-                  used << "# Parameters of the run of " << scene_file << " (all entries)\n";
-                  prm.print_parameters(used, ParameterHandler::ShortPRM);
-                }
-              catch (const std::exception &e)
-                {
-                  output_error = "Output/Directory: cannot write into '" +
-                                 scene.output_directory + "': " + e.what();
-                }
-            }
-          output_error = Utilities::MPI::broadcast(MPI_COMM_WORLD, output_error, 0);
-          IFEM_CHECK_INPUT(output_error.empty(), output_error);
-
-          if (scene.kind == "ifem")
-            {
-              if (scene.dimension == 2)
-                IFEMScene<2>(prm, scene, options).run();
-              else
-                IFEMScene<3>(prm, scene, options).run();
-            }
-          else if (scene.kind == "solid")
-            {
-              if (scene.dimension == 2)
-                SolidScene<2>(prm, scene, options).run();
-              else
-                SolidScene<3>(prm, scene, options).run();
-            }
-          else if (scene.dimension == 2)
-            FluidScene<2>(prm, scene, options).run();
-          else
-            FluidScene<3>(prm, scene, options).run();
+          // the parameters used, next to the output
+          write_parameters_used(prm, scene, scene_file, is_root);
+          run_scene(prm, scene, command.options);
         }
       catch (const InputError &e)
         {

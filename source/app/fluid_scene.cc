@@ -27,10 +27,7 @@ namespace ifem
       , mpi_communicator(MPI_COMM_WORLD)
       , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
-      prm.enter_subsection("Fluid grid");
-      grid.section = "Fluid grid";
-      grid.parse_parameters(prm);
-      prm.leave_subsection();
+      grid.parse_parameters(prm, "Fluid grid");
       fluid_parameters.parse_parameters(prm);
       boundary_conditions.parse_parameters(prm);
       functionals.parse_parameters(prm);

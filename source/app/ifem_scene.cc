@@ -39,14 +39,8 @@ namespace ifem
       , mpi_communicator(MPI_COMM_WORLD)
       , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
-      for (auto [grid, name] : {std::make_pair(&fluid_grid, "Fluid grid"),
-                                std::make_pair(&solid_grid, "Solid grid")})
-        {
-          prm.enter_subsection(name);
-          grid->section = name;
-          grid->parse_parameters(prm);
-          prm.leave_subsection();
-        }
+      fluid_grid.parse_parameters(prm, "Fluid grid");
+      solid_grid.parse_parameters(prm, "Solid grid");
       fluid_parameters.parse_parameters(prm);
       boundary_conditions.parse_parameters(prm);
       material_parameters.parse_parameters(prm);

@@ -25,10 +25,7 @@ namespace ifem
       , mpi_communicator(MPI_COMM_WORLD)
       , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
-      prm.enter_subsection("Solid grid");
-      grid.section = "Solid grid";
-      grid.parse_parameters(prm);
-      prm.leave_subsection();
+      grid.parse_parameters(prm, "Solid grid");
       material_parameters.parse_parameters(prm);
       solid_parameters.parse_parameters<dim>(prm);
     }

@@ -12,10 +12,12 @@ namespace ifem
 {
   void
   GridDescription::declare_parameters(ParameterHandler  &prm,
+                                      const std::string &section,
                                       const std::string &default_generator,
                                       const std::string &default_arguments,
                                       const unsigned int default_refinements)
   {
+    prm.enter_subsection(section);
     prm.declare_entry("Generator",
                       default_generator,
                       Patterns::Anything(),
@@ -53,19 +55,23 @@ namespace ifem
                       "(, z) separated by ';', the new coordinates (e.g. 'x; y^2' grades a "
                       "mesh towards y = 0). Empty: none. Edges stay straight (or follow the "
                       "generator's manifold).");
+    prm.leave_subsection();
   }
 
 
 
   void
-  GridDescription::parse_parameters(ParameterHandler &prm)
+  GridDescription::parse_parameters(ParameterHandler &prm, const std::string &name)
   {
+    section = name;
+    prm.enter_subsection(section);
     generator             = prm.get("Generator");
     arguments             = prm.get("Arguments");
     mesh_file             = prm.get("Mesh file");
     initial_refinements   = prm.get_integer("Initial global refinements");
     vertex_transformation = prm.get("Vertex transformation");
     local_refinement      = prm.get("Local refinement");
+    prm.leave_subsection();
   }
 
 

@@ -46,14 +46,45 @@ namespace ifem
       const std::function<
         Tensor<1, dim>(const typename DoFHandler<dim>::active_cell_iterator &)> &reach)
     {
+      const auto &fe = dof_handler.get_fe();
+      nodes_per_cell = fe.base_element(0).n_dofs_per_cell();
+      AssertThrow(fe.n_nonzero_components(0) == 1 && fe.element_multiplicity(0) >= dim,
+                  ExcMessage("the fluid element must start with dim scalar velocity "
+                             "components"));
+      Extents   extents;
+      NodeOfDoF node_of_dof;
+      add_own_nodes(dof_handler, mapping, reach, node_of_dof, extents);
+      import_nodes(dof_handler, extents.max_reach, node_of_dof);
+
+      relevant = dof_handler.locally_owned_dofs();
+      {
+        std::vector<types::global_dof_index> all;
+        for (const auto &d : dofs)
+          for (const auto i : d)
+            all.push_back(i);
+        std::sort(all.begin(), all.end());
+        relevant.add_indices(all.begin(), all.end());
+        relevant.compress();
+      }
+      find_candidates(dof_handler, mapping, node_of_dof, extents);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidNodes<dim>::add_own_nodes(
+      const DoFHandler<dim> &dof_handler,
+      const Mapping<dim>    &mapping,
+      const std::function<
+        Tensor<1, dim>(const typename DoFHandler<dim>::active_cell_iterator &)> &reach,
+      NodeOfDoF                                                                 &node_of_dof,
+      Extents                                                                   &extents)
+    {
       const auto     &fe       = dof_handler.get_fe();
       const auto     &velocity = fe.base_element(0);
       const MPI_Comm  comm     = dof_handler.get_communicator();
       const IndexSet &owned    = dof_handler.locally_owned_dofs();
-      nodes_per_cell           = velocity.n_dofs_per_cell();
-      AssertThrow(fe.n_nonzero_components(0) == 1 && fe.element_multiplicity(0) >= dim,
-                  ExcMessage("the fluid element must start with dim scalar velocity "
-                             "components"));
 
       // the lumped velocity mass: integral of N_J, on the component-0 DoF of each node
       const IndexSet relevant_fluid = DoFTools::extract_locally_relevant_dofs(dof_handler);
@@ -81,13 +112,11 @@ namespace ifem
       }
 
       // this rank's own nodes (component-0 DoF locally owned)
-      std::unordered_map<types::global_dof_index, unsigned int> node_of_dof;
-      FEValues<dim>                                             support(mapping,
+      FEValues<dim>                        support(mapping,
                             fe,
                             Quadrature<dim>(velocity.get_unit_support_points()),
                             update_quadrature_points);
-      std::vector<types::global_dof_index>                      cell_dofs(fe.n_dofs_per_cell());
-      Tensor<1, dim>                                            max_reach, max_extent;
+      std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
       cell_reach.resize(dof_handler.get_triangulation().n_active_cells());
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -95,8 +124,9 @@ namespace ifem
             const Tensor<1, dim> r = cell_reach[cell->active_cell_index()] = reach(cell);
             for (unsigned int d = 0; d < dim; ++d)
               {
-                max_reach[d]  = std::max(max_reach[d], r[d]);
-                max_extent[d] = std::max(max_extent[d], cell->extent_in_direction(d));
+                extents.max_reach[d] = std::max(extents.max_reach[d], r[d]);
+                extents.max_extent[d] =
+                  std::max(extents.max_extent[d], cell->extent_in_direction(d));
               }
             support.reinit(cell);
             cell->get_dof_indices(cell_dofs);
@@ -115,8 +145,18 @@ namespace ifem
               }
           }
       for (unsigned int d = 0; d < dim; ++d)
-        max_reach[d] = Utilities::MPI::max(max_reach[d], comm);
+        extents.max_reach[d] = Utilities::MPI::max(extents.max_reach[d], comm);
+    }
 
+
+
+    template <int dim>
+    void
+    FluidNodes<dim>::import_nodes(const DoFHandler<dim> &dof_handler,
+                                  const Tensor<1, dim>  &max_reach,
+                                  NodeOfDoF             &node_of_dof)
+    {
+      const MPI_Comm comm = dof_handler.get_communicator();
       // nodes of other ranks within reach of this rank's cells: every rank sends the nodes
       // it owns inside the (expanded) bounding boxes of the others
       if (Utilities::MPI::n_mpi_processes(comm) > 1)
@@ -159,17 +199,25 @@ namespace ifem
                 dofs.push_back(node_dofs);
               }
         }
+    }
 
-      relevant = owned;
-      {
-        std::vector<types::global_dof_index> all;
-        for (const auto &d : dofs)
-          for (const auto i : d)
-            all.push_back(i);
-        std::sort(all.begin(), all.end());
-        relevant.add_indices(all.begin(), all.end());
-        relevant.compress();
-      }
+
+
+    template <int dim>
+    void
+    FluidNodes<dim>::find_candidates(const DoFHandler<dim> &dof_handler,
+                                     const Mapping<dim>    &mapping,
+                                     const NodeOfDoF       &node_of_dof,
+                                     const Extents         &extents)
+    {
+      const auto                          &fe = dof_handler.get_fe();
+      FEValues<dim>                        support(mapping,
+                            fe,
+                            Quadrature<dim>(fe.base_element(0).get_unit_support_points()),
+                            update_quadrature_points);
+      std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+      const Tensor<1, dim>                &max_reach  = extents.max_reach;
+      const Tensor<1, dim>                &max_extent = extents.max_extent;
 
       // buckets of nodes for the neighbour search
       Point<dim> lower, upper;

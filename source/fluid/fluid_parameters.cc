@@ -1,10 +1,29 @@
 #include <ifem/base/input_error.h>
+#include <ifem/base/named_values.h>
 #include <ifem/fluid/fluid_parameters.h>
 
 namespace ifem
 {
   namespace fluid
   {
+    namespace
+    {
+      const NamedValues<ViscousForm>  viscous_forms  = {{"laplacian", ViscousForm::laplacian},
+                                                        {"symmetric", ViscousForm::symmetric}};
+      const NamedValues<TimeScheme>   time_schemes   = {{"steady", TimeScheme::steady},
+                                                        {"backward euler",
+                                                         TimeScheme::backward_euler},
+                                                        {"bdf2", TimeScheme::bdf2}};
+      const NamedValues<Convection>   convections    = {{"none", Convection::none},
+                                                        {"newton", Convection::newton},
+                                                        {"oseen", Convection::oseen},
+                                                        {"imex", Convection::imex}};
+      const NamedValues<LinearSolver> linear_solvers = {{"direct", LinearSolver::direct},
+                                                        {"fgmres", LinearSolver::fgmres}};
+    } // namespace
+
+
+
     void
     FluidParameters::declare_parameters(ParameterHandler &prm)
     {
@@ -26,7 +45,7 @@ namespace ifem
                           "Dynamic viscosity mu (must be positive).");
         prm.declare_entry("Viscous term",
                           "laplacian",
-                          Patterns::Selection("laplacian|symmetric"),
+                          viscous_forms.pattern(),
                           "laplacian: mu grad v:grad w, whose natural (do-nothing) condition "
                           "mu dv/dn - p n = 0 lets a Poiseuille profile leave a channel; "
                           "symmetric: 2 mu eps(v):eps(w), natural condition sigma n = 0.");
@@ -48,12 +67,12 @@ namespace ifem
                           "component separated by ';'. Empty: at rest.");
         prm.declare_entry("Time scheme",
                           "bdf2",
-                          Patterns::Selection("steady|backward euler|bdf2"),
+                          time_schemes.pattern(),
                           "steady: the steady equations, one Newton solve; backward euler; "
                           "bdf2 (second order, first step backward Euler).");
         prm.declare_entry("Convection",
                           "imex",
-                          Patterns::Selection("none|newton|oseen|imex"),
+                          convections.pattern(),
                           "none: Stokes; newton: fully implicit; oseen: linearised about the "
                           "extrapolated velocity; imex: explicit, extrapolated, so that the "
                           "matrix is constant and its factorisation is reused every step.");
@@ -81,7 +100,7 @@ namespace ifem
                           "Newton gives up (and the run stops) after this many iterations.");
         prm.declare_entry("Linear solver",
                           "direct",
-                          Patterns::Selection("direct|fgmres"),
+                          linear_solvers.pattern(),
                           "direct: sparse LU (MUMPS), best below ~1e5 DoFs in 2D; fgmres: "
                           "FGMRES with a block preconditioner (AMG on the velocity block, "
                           "pressure mass matrix for the Schur complement).");
@@ -117,33 +136,24 @@ namespace ifem
                            ")");
         IFEM_CHECK_INPUT(density > 0,
                          "Fluid/Density: must be positive (got " + prm.get("Density") + ")");
-        viscous_form     = prm.get("Viscous term") == "symmetric" ? ViscousForm::symmetric :
-                                                                    ViscousForm::laplacian;
+        viscous_form     = viscous_forms.value(prm.get("Viscous term"));
         grad_div         = prm.get_double("Grad-div stabilisation");
         body_force       = prm.get("Body force");
         initial_velocity = prm.get("Initial velocity");
 
-        const std::string ts = prm.get("Time scheme");
-        time_scheme          = ts == "steady"         ? TimeScheme::steady :
-                               ts == "backward euler" ? TimeScheme::backward_euler :
-                                                        TimeScheme::bdf2;
-        const std::string c  = prm.get("Convection");
-        convection           = c == "none"   ? Convection::none :
-                               c == "newton" ? Convection::newton :
-                               c == "oseen"  ? Convection::oseen :
-                                               Convection::imex;
-        imex_cfl_limit       = prm.get_double("IMEX CFL limit");
+        time_scheme    = time_schemes.value(prm.get("Time scheme"));
+        convection     = convections.value(prm.get("Convection"));
+        imex_cfl_limit = prm.get_double("IMEX CFL limit");
         if (time_scheme == TimeScheme::steady && convection != Convection::none)
           convection = Convection::newton; // the steady equations are solved by Newton
 
         nonlinear_tolerance          = prm.get_double("Nonlinear tolerance");
         nonlinear_relative_tolerance = prm.get_double("Nonlinear relative tolerance");
         max_nonlinear_iterations     = prm.get_integer("Max nonlinear iterations");
-        linear_solver =
-          prm.get("Linear solver") == "fgmres" ? LinearSolver::fgmres : LinearSolver::direct;
-        direct_solver_package     = prm.get("Direct solver package");
-        linear_relative_tolerance = prm.get_double("Linear relative tolerance");
-        max_linear_iterations     = prm.get_integer("Max linear iterations");
+        linear_solver                = linear_solvers.value(prm.get("Linear solver"));
+        direct_solver_package        = prm.get("Direct solver package");
+        linear_relative_tolerance    = prm.get_double("Linear relative tolerance");
+        max_linear_iterations        = prm.get_integer("Max linear iterations");
       }
       prm.leave_subsection();
     }

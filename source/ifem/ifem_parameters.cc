@@ -1,7 +1,21 @@
+#include <ifem/base/named_values.h>
 #include <ifem/ifem/ifem_parameters.h>
 
 namespace ifem
 {
+  namespace
+  {
+    const NamedValues<IFEMParameters::Scheme> schemes = {
+      {"explicit", IFEMParameters::Scheme::explicit_force},
+      {"semi-implicit", IFEMParameters::Scheme::semi_implicit}};
+    const NamedValues<lac::CapacitanceSpace> capacitance_spaces = {
+      {"automatic", lac::CapacitanceSpace::automatic},
+      {"solid points", lac::CapacitanceSpace::solid_points},
+      {"fluid band", lac::CapacitanceSpace::fluid_band}};
+  } // namespace
+
+
+
   void
   IFEMParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -10,7 +24,7 @@ namespace ifem
       prm.declare_entry(
         "Coupling scheme",
         "explicit",
-        Patterns::Selection("explicit|semi-implicit"),
+        schemes.pattern(),
         "explicit: the paper's Section 2.6, the interaction force of a step computed from the "
         "state at its start; stable only within the bounds the start-up report prints "
         "(doc/stability.md). semi-implicit: the solid moves with the step's new fluid "
@@ -35,7 +49,7 @@ namespace ifem
       prm.declare_entry(
         "Capacitance space",
         "automatic",
-        Patterns::Selection("automatic|solid points|fluid band"),
+        capacitance_spaces.pattern(),
         "Where the capacitance solver forms its dense matrix: solid points, I + S C of size "
         "dim x solid nodes; fluid band, I + W G of size the number of fluid velocity DoFs "
         "the kernels reach (W = Phi^T C Phi and G = J^{-1} on them), which does not grow "
@@ -149,16 +163,10 @@ namespace ifem
   {
     prm.enter_subsection("IFEM");
     {
-      scheme = prm.get("Coupling scheme") == "semi-implicit" ? Scheme::semi_implicit :
-                                                               Scheme::explicit_force;
+      scheme                          = schemes.value(prm.get("Coupling scheme"));
       semi_implicit_solve.capacitance = prm.get("Semi-implicit solver") == "capacitance";
-      {
-        const std::string space = prm.get("Capacitance space");
-        semi_implicit_solve.capacitance_space =
-          space == "solid points" ? lac::CapacitanceSpace::solid_points :
-          space == "fluid band"   ? lac::CapacitanceSpace::fluid_band :
-                                    lac::CapacitanceSpace::automatic;
-      }
+      semi_implicit_solve.capacitance_space =
+        capacitance_spaces.value(prm.get("Capacitance space"));
       semi_implicit_solve.relative_tolerance = prm.get_double("Semi-implicit tolerance");
       semi_implicit_solve.refactorisation_iterations =
         prm.get_integer("Refactorisation iterations");

@@ -15,21 +15,23 @@ namespace ifem
    * globally a number of times, then locally where expressions of the cell centre are
    * positive, and last its vertices moved by an optional transformation.
    *
-   * The same description is used for the fluid box and (later) the solid's reference mesh; it
-   * lives in its own subsection of the parameter file, e.g. "Fluid grid".
+   * The same description is used for the fluid box and the solid's reference mesh; each
+   * declares and reads its own subsection of the parameter file ("Fluid grid", "Solid
+   * grid"), which error messages name.
    */
   struct GridDescription
   {
-    /** Declares the entries in the current subsection of @p prm. */
+    /** Declares the entries in the subsection @p section of @p prm. */
     static void
     declare_parameters(ParameterHandler  &prm,
+                       const std::string &section,
                        const std::string &default_generator   = "hyper_cube",
                        const std::string &default_arguments   = "0: 1: false",
                        const unsigned int default_refinements = 3);
 
-    /** Reads the entries from the current subsection of @p prm. */
+    /** Reads the entries of the subsection @p section of @p prm (and remembers its name). */
     void
-    parse_parameters(ParameterHandler &prm);
+    parse_parameters(ParameterHandler &prm, const std::string &section);
 
     /**
      * Fills @p tria (which must be empty). Throws InputError naming @p section when the

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <functional>
+#include <unordered_map>
 #include <vector>
 
 namespace ifem
@@ -81,6 +82,46 @@ namespace ifem
       std::vector<std::array<types::global_dof_index, dim>> dofs;
 
     private:
+      /** The fluid node of a component-0 velocity DoF. */
+      using NodeOfDoF = std::unordered_map<types::global_dof_index, unsigned int>;
+
+      /** The largest kernel reach and cell extent per direction (reach: over all ranks). */
+      struct Extents
+      {
+        Tensor<1, dim> max_reach, max_extent;
+      };
+
+      /**
+       * Adds the nodes this rank owns (their component-0 DoF is locally owned), with the
+       * lumped velocity mass as weights, and the reach of each owned cell.
+       */
+      void
+      add_own_nodes(const DoFHandler<dim>                                      &dof_handler,
+                    const Mapping<dim>                                         &mapping,
+                    const std::function<Tensor<1, dim>(
+                      const typename DoFHandler<dim>::active_cell_iterator &)> &reach,
+                    NodeOfDoF                                                  &node_of_dof,
+                    Extents                                                    &extents);
+
+      /**
+       * Adds the nodes of other ranks within reach of this rank's cells: every rank sends
+       * the nodes it owns inside the (expanded) bounding boxes of the others. Collective.
+       */
+      void
+      import_nodes(const DoFHandler<dim> &dof_handler,
+                   const Tensor<1, dim>  &max_reach,
+                   NodeOfDoF             &node_of_dof);
+
+      /**
+       * For each locally owned cell, the nodes within reach of any point of it (found in
+       * buckets of about the size of a cell or of the reach) and its own nodes.
+       */
+      void
+      find_candidates(const DoFHandler<dim> &dof_handler,
+                      const Mapping<dim>    &mapping,
+                      const NodeOfDoF       &node_of_dof,
+                      const Extents         &extents);
+
       IndexSet                    relevant;
       std::vector<unsigned int>   cell_offsets;
       std::vector<unsigned int>   cell_nodes;

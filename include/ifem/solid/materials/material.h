@@ -20,7 +20,7 @@ namespace ifem
      * (plane strain), except for the Hooke model in plane stress, where sigma_zz = 0.
      *
      * Every implementation must satisfy P(I) = 0 and be frame indifferent, P(QF) = Q P(F);
-     * tests/materials.cc checks both, the tangent and the small-strain limit.
+     * tests/solid/materials.cc checks both, the tangent and the small-strain limit.
      */
     template <int dim>
     class Material

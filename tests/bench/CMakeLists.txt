@@ -1,0 +1,57 @@
+# The bench scripts of contrib/bench/ on tiny inputs (label bench).
+# (The functions are defined in ../CMakeLists.txt.)
+
+# the references: Eq. 24 and the exact Stokes value of benchmarks.md, section 1
+ifem_add_bench_test(NAME falling_disk_reference
+  COMMAND ${_py} ${IFEM_BENCH}/falling_disk_reference.py
+  EXPECT "eq24 1\\.75234" "exact 1\\.75369")
+ifem_add_bench_test(NAME coupling_cost
+  COMMAND bash ${IFEM_BENCH}/coupling_cost.sh fe 1000 ""
+  EXPECT "fe +[0-9]+ +1000 +[0-9]+")
+ifem_add_bench_test(NAME csm1
+  COMMAND bash ${IFEM_BENCH}/csm1.sh 0 1
+  EXPECT "level +DoFs" "0 +[0-9]+ +-[0-9.e-]+ +[0-9.e-]+ +-[0-9.e-]+")
+ifem_add_bench_test(NAME dfg_2d1
+  COMMAND bash ${IFEM_BENCH}/dfg_2d1.sh 0
+  EXPECT "0 +[0-9]+ +5\\.[0-9]+ +[0-9.e+-]+ +[0-9.]+ ")
+ifem_add_bench_test(NAME imex_step_cost
+  COMMAND bash ${IFEM_BENCH}/imex_step_cost.sh 0 20
+  EXPECT "0 +[0-9]+ +[0-9.]+ ")
+# csm3.py on a short coarse run of its scene (three swings); dfg_2d2.py on a synthetic
+# series with a known answer (tests/bench_inputs/dfg_2d2_synthetic.py: St = 0.3, cL,max = 1,
+# cD,max = 3.24), since the shedding takes too long to develop for a smoke test
+ifem_add_bench_test(NAME csm3
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/csm3.prm --no-timing --set 'Solid/Degree=1' --set 'Time/End time=3.5' --set 'Time/Time step=0.01' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/csm3.py run/solid_points.csv"
+  EXPECT "u_y" "[Ff]requency")
+ifem_add_bench_test(NAME dfg_2d2
+  COMMAND bash -c "${_py} ${CMAKE_CURRENT_SOURCE_DIR}/inputs/dfg_2d2_synthetic.py > series.csv && ${_py} ${IFEM_BENCH}/dfg_2d2.py series.csv 1"
+  EXPECT "cD,max = 3\\.2400" "cL,max = 1\\.0000" "St     = 0\\.3000")
+# the falling-disk scripts on a coarse Stokes disk over a few steps
+set(_coarse_disk "--set 'Fluid grid/Arguments=10, 25 : 0, 0 : 2, 5 : true' --set 'Solid grid/Initial global refinements=2'")
+ifem_add_bench_test(NAME falling_disk_richardson
+  COMMAND bash -c "END_TIME=0.012 T0=0.004 SETS=\"--set 'Fluid grid/Arguments=10, 25 : 0, 0 : 2, 5 : true'\" bash ${IFEM_BENCH}/falling_disk_richardson.sh"
+  EXPECT "level 1: v_t = [0-9.]+" "level 2: v_t = [0-9.]+" "Richardson 2 v2 - v1 = [0-9.]+ .*against the exact Stokes value \\(1\\.75369")
+ifem_add_bench_test(NAME falling_disk_study
+  COMMAND bash -c "printf '%s\\n' \"coarse rkpm | ${_coarse_disk} --set Time/End\\ time=0.012 --set Time/Time\\ step=2e-4\" > cases && T0=0.004 bash ${IFEM_BENCH}/falling_disk_study.sh cases"
+  EXPECT "coarse rkpm +[0-9]+ +[0-9]+ +[0-9.]+ +[-+0-9.]+%")
+ifem_add_bench_test(NAME falling_disk_figures
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --no-timing ${_coarse_disk} --set 'Time/End time=0.004' --set 'Time/Time step=2e-4' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_figures.py velocity velocity.png 10 coarse=run/solid_quantities.csv && test -s velocity.png && echo figure written"
+  EXPECT "figure written")
+# the leaflet's scripts on a few semi-implicit steps; tip_difference.py compares the run
+# with itself (difference exactly 0)
+set(_leaflet_run "${_ifem} ${CMAKE_SOURCE_DIR}/prm/leaflet.prm --no-timing --set 'Time/End time=0.01' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log")
+ifem_add_bench_test(NAME leaflet_figures
+  COMMAND bash -c "${_leaflet_run} && ${_py} ${IFEM_BENCH}/leaflet_figures.py tip.png run=run/solid_quantities.csv && test -s tip.png && echo figure written"
+  EXPECT "max \\|u\\|" "figure written")
+ifem_add_bench_test(NAME tip_difference
+  COMMAND bash -c "${_leaflet_run} && ${_py} ${IFEM_BENCH}/tip_difference.py run/solid_quantities.csv run/solid_quantities.csv"
+  EXPECT "run/solid_quantities.csv +[0-9.e+-]+ +0\\.00%")
+ifem_add_bench_test(NAME openifem_leaflet_study
+  COMMAND bash -c "echo 'short | --set Time/End\\ time=0.02' > cases && bash ${IFEM_BENCH}/openifem_leaflet_study.sh cases"
+  EXPECT "short +[0-9]+ +[0-9]+ +[-0-9.e]+ +[-0-9.e]+")
+ifem_add_bench_test(NAME stability_study
+  COMMAND bash -c "JOBS=1 bash ${IFEM_BENCH}/stability_study.sh smoke"
+  EXPECT "== smoke")
+ifem_add_bench_test(NAME sign_flip_check
+  COMMAND ${_py} ${IFEM_BENCH}/sign_flip_check.py --ifem ${_ifem} --only "cavity BE rho_s 2.5 ref 3 fluid 8"
+  EXPECT "1 of 1 cases sorted right")

@@ -1,0 +1,73 @@
+# IFEM scenes: rest, the power identity, the paper's examples, restart, the semi-implicit
+# coupling, and the coupled answers against independent expectations (label coupled).
+# (The functions are defined in ../CMakeLists.txt.)
+
+# IFEM scenes (issue 5): rest, the power identity, short runs of the paper's examples,
+# the guards
+ifem_add_prm_test(NAME ifem_neutral_rest ABS 1e-12 DEBUG)
+ifem_add_prm_test(NAME falling_disk_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_short NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_stokes_coarse ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)
+ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
+ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
+# (J of the inverted cell to 3 digits: it is the value of an exponentially growing
+# instability, whose 5th digit changes with the BLAS's round-off)
+ifem_add_prm_test(NAME leaflet_inverted_stops EXIT 2 ABS 1e-10 REL 1e-3)
+ifem_add_prm_test(NAME falling_disk_local_refinement ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME leaflet_re1_st1_short ABS 1e-10 REL 1e-6)
+
+# The semi-implicit coupling (issue 6): rest with a singular C, the power identity, the
+# leaflet far above the explicit bound, the refusal on two ranks
+ifem_add_prm_test(NAME ifem_neutral_rest_semi_implicit ABS 1e-12 DEBUG)
+ifem_add_prm_test(NAME falling_disk_semi_implicit_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_points_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)
+
+# The box may lie anywhere: the falling disk translated by (-1, -5) gives the untranslated
+# run's numbers (falling_disk_translated.prm), serially and on 2 ranks
+ifem_add_prm_test(NAME falling_disk_translated ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_translated NPROC 2 ABS 1e-10 REL 1e-6)
+
+# --- coupled answers against independent expectations -----------------------------------
+# The Stokes falling disk against the exact Stokes terminal velocity (1.00077 x Eq. 24,
+# benchmarks.md section 1) by the two-run recipe of contrib/bench/falling_disk_richardson.sh
+# (the FE kernel on the shipped mesh refined locally once and twice, Aitken in time,
+# Richardson in the mesh size): asserted within 0.5 % (measured -0.24 %; the interface's
+# first-order error is 3.3 % and 1.7 % in the two runs, so a broken coupling, kernel or
+# extrapolation lands far outside the band). About 35 s on 2 cores.
+ifem_add_script_test(NAME falling_disk_richardson_within LABEL coupled PROCESSORS 2
+  COMMAND bash -c "WITHIN=0.5 bash ${IFEM_BENCH}/falling_disk_richardson.sh"
+  EXPECT "within 0.5 % of the exact Stokes value: yes")
+# The explicit and the semi-implicit coupling converge to each other as dt halves, at the
+# first order of the explicit coupling's lag (contrib/bench/scheme_convergence.py): the
+# coarse falling disk of falling_disk_short.prm to t = 0.008 at dt = 4e-4, 2e-4, 1e-4; the
+# gap in the centroid's velocity (4.2e-2, 2.1e-2, 1.1e-2) halves with dt, observed order
+# 0.98 (0.99 at 5e-5), asserted 1 +- 0.15.
+ifem_add_script_test(NAME scheme_convergence LABEL coupled
+  COMMAND ${_py} ${IFEM_BENCH}/scheme_convergence.py --ifem ${_ifem} --steps 4e-4,2e-4,1e-4
+    --set "Fluid grid/Arguments=20, 50 : 0, 0 : 2, 5 : true"
+    --set "Solid grid/Initial global refinements=2" --expect-order 1 --tolerance 0.15
+  EXPECT "expected 1.0 \\+- 0.15: yes")
+# A free, neutrally buoyant disk at the centre of a plane Couette flow translates with the
+# fluid (its centre at rest, to round-off) and rotates at half the shear rate (creeping-flow
+# theory, benchmarks.md section 7), each rim point within 1 % (couette_disk_rotation.prm says
+# why the band; measured within 0.04 %)
+ifem_add_script_test(NAME couette_disk_rotation LABEL coupled
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/couette_disk_rotation.py ${_ifem}
+    ${CMAKE_CURRENT_SOURCE_DIR}/couette_disk_rotation.prm
+  EXPECT "creeping-flow theory: yes")
+
+# After an impulsive start (the leaflet's inflow switched on at t = 0) the explicit and the
+# semi-implicit coupling agree as dt -> 0 (impulsive_start_agreement.py: the coarse leaflet
+# to t = 0.004, explicit dt = 5e-6, semi-implicit 2.5e-5): the tip's u_y within 0.1 %
+# (measured 0.053 %), u_x within 3 % (1.8 %); before the fix of doc/fluid.md 1.2 % and 47 %.
+ifem_add_script_test(NAME impulsive_start_agreement LABEL coupled
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/impulsive_start_agreement.py ${_ifem}
+    ${CMAKE_CURRENT_SOURCE_DIR}/leaflet_impulsive_start.prm
+  EXPECT "agree: yes")
