@@ -22,10 +22,7 @@ namespace ifem
     FluidScene<dim>::FluidScene(ParameterHandler      &prm,
                                 const SceneParameters &scene,
                                 const RunOptions      &options)
-      : scene(scene)
-      , options(options)
-      , mpi_communicator(MPI_COMM_WORLD)
-      , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      : Scene(scene, options)
     {
       grid.parse_parameters(prm, "Fluid grid");
       fluid_parameters.parse_parameters(prm);
@@ -72,9 +69,7 @@ namespace ifem
     void
     FluidScene<dim>::run_cycle(const unsigned int cycle)
     {
-      run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
-        run_cycle(cycle, timer);
-      });
+      timed([&](TimerOutput &timer) { run_cycle(cycle, timer); });
     }
 
 

@@ -34,10 +34,7 @@ namespace ifem
     IFEMScene<dim>::IFEMScene(ParameterHandler      &prm,
                               const SceneParameters &scene,
                               const RunOptions      &options)
-      : scene(scene)
-      , options(options)
-      , mpi_communicator(MPI_COMM_WORLD)
-      , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      : Scene(scene, options)
     {
       fluid_grid.parse_parameters(prm, "Fluid grid");
       solid_grid.parse_parameters(prm, "Solid grid");
@@ -61,9 +58,7 @@ namespace ifem
     void
     IFEMScene<dim>::run()
     {
-      run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
-        run(timer);
-      });
+      timed([&](TimerOutput &timer) { run(timer); });
     }
 
 

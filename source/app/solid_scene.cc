@@ -20,10 +20,7 @@ namespace ifem
     SolidScene<dim>::SolidScene(ParameterHandler      &prm,
                                 const SceneParameters &scene,
                                 const RunOptions      &options)
-      : scene(scene)
-      , options(options)
-      , mpi_communicator(MPI_COMM_WORLD)
-      , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      : Scene(scene, options)
     {
       grid.parse_parameters(prm, "Solid grid");
       material_parameters.parse_parameters(prm);
@@ -36,9 +33,7 @@ namespace ifem
     void
     SolidScene<dim>::run()
     {
-      run_timed(mpi_communicator, pcout, options.print_timing, [&](TimerOutput &timer) {
-        run(timer);
-      });
+      timed([&](TimerOutput &timer) { run(timer); });
     }
 
 

@@ -1,6 +1,7 @@
-// What NavierStokes computes from a solution: point pressures, errors
-// against an exact solution, and its fields for output. Kept apart from the assembly and
-// solvers (navier_stokes.cc), which they do not touch.
+// What NavierStokes computes from a solution: point pressures, errors against an exact
+// solution, and its fields for output. Kept apart from the set-up, the assembly and the time
+// step (navier_stokes.cc, navier_stokes_assembly.cc, navier_stokes_time_step.cc), which they
+// do not touch.
 
 #include <deal.II/base/quadrature_lib.h>
 

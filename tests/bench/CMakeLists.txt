@@ -18,7 +18,7 @@ ifem_add_bench_test(NAME imex_step_cost
   COMMAND bash ${IFEM_BENCH}/imex_step_cost.sh 0 20
   EXPECT "0 +[0-9]+ +[0-9.]+ ")
 # csm3.py on a short coarse run of its scene (three swings); dfg_2d2.py on a synthetic
-# series with a known answer (tests/bench_inputs/dfg_2d2_synthetic.py: St = 0.3, cL,max = 1,
+# series with a known answer (tests/bench/inputs/dfg_2d2_synthetic.py: St = 0.3, cL,max = 1,
 # cD,max = 3.24), since the shedding takes too long to develop for a smoke test
 ifem_add_bench_test(NAME csm3
   COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/csm3.prm --no-timing --set 'Solid/Degree=1' --set 'Time/End time=3.5' --set 'Time/Time step=0.01' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/csm3.py run/solid_points.csv"

@@ -3,7 +3,7 @@
 // linear elasticity with the model's own moduli, and the clear error at nu = 0.5.
 //
 // The error figures are printed with 1 digit and compared with an absolute tolerance (see
-// tests/CMakeLists.txt), so the test fails when one of them exceeds it; the stresses at a
+// tests/solid/CMakeLists.txt), so the test fails when one of them exceeds it; the stresses at a
 // fixed F are printed to 7 digits as a regression.
 
 #include <deal.II/base/symmetric_tensor.h>

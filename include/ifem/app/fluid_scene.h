@@ -10,6 +10,7 @@
 #include <ifem/fluid/flow_functionals.h>
 #include <ifem/fluid/fluid_parameters.h>
 #include <ifem/app/run_options.h>
+#include <ifem/app/scene.h>
 #include <ifem/app/scene_parameters.h>
 
 namespace ifem
@@ -22,7 +23,7 @@ namespace ifem
      * solution (optionally on several refinements, with rates) and a timing summary.
      */
     template <int dim>
-    class FluidScene
+    class FluidScene : public Scene
     {
     public:
       FluidScene(ParameterHandler      &prm,
@@ -57,10 +58,6 @@ namespace ifem
       void
       print_functionals(const Run &run) const;
 
-      const SceneParameters         &scene;
-      const RunOptions              &options;
-      MPI_Comm                       mpi_communicator;
-      ConditionalOStream             pcout;
       GridDescription                grid;
       fluid::FluidParameters         fluid_parameters;
       fluid::BoundaryConditions<dim> boundary_conditions;

@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 
 #include <ifem/app/run_options.h>
+#include <ifem/app/scene.h>
 #include <ifem/app/scene_output.h>
 #include <ifem/app/scene_parameters.h>
 
@@ -34,7 +35,7 @@ namespace ifem
      * state written when a guard of the solver fails.
      */
     template <int dim>
-    class IFEMScene
+    class IFEMScene : public Scene
     {
     public:
       IFEMScene(ParameterHandler &prm, const SceneParameters &scene, const RunOptions &options);
@@ -115,10 +116,6 @@ namespace ifem
                     const Timer                    &wall_clock,
                     const unsigned int              n_steps);
 
-      const SceneParameters         &scene;
-      const RunOptions              &options;
-      MPI_Comm                       mpi_communicator;
-      ConditionalOStream             pcout;
       GridDescription                fluid_grid;
       GridDescription                solid_grid;
       fluid::FluidParameters         fluid_parameters;

@@ -9,6 +9,7 @@
 #include <ifem/base/grid_description.h>
 #include <ifem/base/step_agreement.h>
 #include <ifem/app/run_options.h>
+#include <ifem/app/scene.h>
 #include <ifem/app/scene_parameters.h>
 #include <ifem/solid/materials/material_parameters.h>
 #include <ifem/solid/solid_parameters.h>
@@ -24,7 +25,7 @@ namespace ifem
      * goes to a CSV series and the deformed solid with its stresses to VTU/PVD.
      */
     template <int dim>
-    class SolidScene
+    class SolidScene : public Scene
     {
     public:
       SolidScene(ParameterHandler      &prm,
@@ -52,10 +53,6 @@ namespace ifem
       void
       run_dynamic(Run &run, StepAgreement &agreement, Timer &wall_clock, TimerOutput &timer);
 
-      const SceneParameters    &scene;
-      const RunOptions         &options;
-      MPI_Comm                  mpi_communicator;
-      ConditionalOStream        pcout;
       GridDescription           grid;
       solid::MaterialParameters material_parameters;
       solid::SolidParameters    solid_parameters;
