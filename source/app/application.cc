@@ -2,21 +2,13 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
-#include <ifem/base/grid_description.h>
 #include <ifem/base/input_error.h>
-#include <ifem/coupling/coupling_parameters.h>
-#include <ifem/fluid/boundary_conditions.h>
-#include <ifem/fluid/flow_functionals.h>
-#include <ifem/fluid/fluid_parameters.h>
 #include <ifem/app/application.h>
 #include <ifem/app/fluid_scene.h>
-#include <ifem/ifem/ifem_parameters.h>
 #include <ifem/app/ifem_scene.h>
 #include <ifem/app/run_options.h>
-#include <ifem/app/scene_parameters.h>
+#include <ifem/app/scene_input.h>
 #include <ifem/app/solid_scene.h>
-#include <ifem/solid/materials/material_parameters.h>
-#include <ifem/solid/solid_parameters.h>
 
 #include <filesystem>
 #include <fstream>
@@ -40,23 +32,6 @@ namespace ifem
         "  -s, --set S/E=value     override entry E of subsection S (nested: A/B/E=value),\n"
         "                          after the file is read; may be repeated\n"
         "      --no-timing         no timing table and no wall-clock figures (for tests)\n";
-
-      /** All parameters a scene may set, in one handler. */
-      void
-      declare_all(ParameterHandler &prm)
-      {
-        SceneParameters::declare_parameters(prm);
-        GridDescription::declare_parameters(prm, "Fluid grid", "hyper_cube", "0 : 1 : true", 3);
-        fluid::FluidParameters::declare_parameters(prm);
-        fluid::BoundaryConditions<2>::declare_parameters(prm);
-        fluid::FlowFunctionals<2>::declare_parameters(prm);
-        GridDescription::declare_parameters(
-          prm, "Solid grid", "subdivided_hyper_rectangle", "8, 2 : 0, 0 : 1, 0.25 : true", 0);
-        solid::MaterialParameters::declare_parameters(prm);
-        solid::SolidParameters::declare_parameters(prm);
-        coupling::CouplingParameters::declare_parameters(prm);
-        IFEMParameters::declare_parameters(prm);
-      }
 
       /** "A/B/entry=value" as parameter-file text. */
       std::string
@@ -233,26 +208,27 @@ namespace ifem
 
       /** Builds the scene of Scene/Kind and Scene/Dimension and runs it. */
       void
-      run_scene(ParameterHandler &prm, const SceneParameters &scene, const RunOptions &options)
+      run_scene(const SceneInput &input, const RunOptions &options)
       {
+        const SceneParameters &scene = input.scene;
         if (scene.kind == "ifem")
           {
             if (scene.dimension == 2)
-              IFEMScene<2>(prm, scene, options).run();
+              IFEMScene<2>(input, options).run();
             else
-              IFEMScene<3>(prm, scene, options).run();
+              IFEMScene<3>(input, options).run();
           }
         else if (scene.kind == "solid")
           {
             if (scene.dimension == 2)
-              SolidScene<2>(prm, scene, options).run();
+              SolidScene<2>(input, options).run();
             else
-              SolidScene<3>(prm, scene, options).run();
+              SolidScene<3>(input, options).run();
           }
         else if (scene.dimension == 2)
-          FluidScene<2>(prm, scene, options).run();
+          FluidScene<2>(input, options).run();
         else
-          FluidScene<3>(prm, scene, options).run();
+          FluidScene<3>(input, options).run();
       }
     } // namespace
 
@@ -262,8 +238,9 @@ namespace ifem
     run_application(int argc, char **argv)
     {
       const bool       is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+      SceneInput       input;
       ParameterHandler prm;
-      declare_all(prm);
+      input.add_parameters(prm);
 
       const CommandLine command = parse_command_line(argc, argv, is_root);
       switch (command.action)
@@ -300,11 +277,11 @@ namespace ifem
               throw InputError(one_line_message(e));
             }
 
-          SceneParameters scene;
-          scene.parse_parameters(prm);
+          input.scene.check();
           // the parameters used, next to the output
-          write_parameters_used(prm, scene, scene_file, is_root);
-          run_scene(prm, scene, command.options);
+          write_parameters_used(prm, input.scene, scene_file, is_root);
+          input.check_modules();
+          run_scene(input, command.options);
         }
       catch (const InputError &e)
         {

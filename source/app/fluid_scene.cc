@@ -19,15 +19,13 @@ namespace ifem
   namespace app
   {
     template <int dim>
-    FluidScene<dim>::FluidScene(ParameterHandler      &prm,
-                                const SceneParameters &scene,
-                                const RunOptions      &options)
-      : Scene(scene, options)
+    FluidScene<dim>::FluidScene(const SceneInput &input, const RunOptions &options)
+      : Scene(input.scene, options)
+      , grid(input.fluid_grid)
+      , fluid_parameters(input.fluid)
+      , boundary_conditions(input.boundary_conditions)
+      , functionals(input.flow_functionals)
     {
-      grid.parse_parameters(prm, "Fluid grid");
-      fluid_parameters.parse_parameters(prm);
-      boundary_conditions.parse_parameters(prm);
-      functionals.parse_parameters(prm);
     }
 
 

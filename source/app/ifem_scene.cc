@@ -31,19 +31,17 @@ namespace ifem
   namespace app
   {
     template <int dim>
-    IFEMScene<dim>::IFEMScene(ParameterHandler      &prm,
-                              const SceneParameters &scene,
-                              const RunOptions      &options)
-      : Scene(scene, options)
+    IFEMScene<dim>::IFEMScene(const SceneInput &input, const RunOptions &options)
+      : Scene(input.scene, options)
+      , fluid_grid(input.fluid_grid)
+      , solid_grid(input.solid_grid)
+      , fluid_parameters(input.fluid)
+      , boundary_conditions(input.boundary_conditions)
+      , material_parameters(input.material)
+      , solid_parameters(input.solid)
+      , coupling_parameters(input.coupling)
+      , ifem_parameters(input.ifem)
     {
-      fluid_grid.parse_parameters(prm, "Fluid grid");
-      solid_grid.parse_parameters(prm, "Solid grid");
-      fluid_parameters.parse_parameters(prm);
-      boundary_conditions.parse_parameters(prm);
-      material_parameters.parse_parameters(prm);
-      solid_parameters.parse_parameters<dim>(prm);
-      coupling_parameters.parse_parameters(prm);
-      ifem_parameters.parse_parameters(prm);
       IFEM_CHECK_INPUT(fluid_parameters.time_scheme != fluid::TimeScheme::steady,
                        "Fluid/Time scheme: an IFEM scene moves in time (not 'steady')");
       IFEM_CHECK_INPUT(solid_parameters.fixed_boundary_ids.empty() ||

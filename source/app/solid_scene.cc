@@ -17,14 +17,12 @@ namespace ifem
   namespace app
   {
     template <int dim>
-    SolidScene<dim>::SolidScene(ParameterHandler      &prm,
-                                const SceneParameters &scene,
-                                const RunOptions      &options)
-      : Scene(scene, options)
+    SolidScene<dim>::SolidScene(const SceneInput &input, const RunOptions &options)
+      : Scene(input.scene, options)
+      , grid(input.solid_grid)
+      , material_parameters(input.material)
+      , solid_parameters(input.solid)
     {
-      grid.parse_parameters(prm, "Solid grid");
-      material_parameters.parse_parameters(prm);
-      solid_parameters.parse_parameters<dim>(prm);
     }
 
 

@@ -10,67 +10,60 @@
 
 namespace ifem
 {
-  void
-  GridDescription::declare_parameters(ParameterHandler  &prm,
-                                      const std::string &section,
-                                      const std::string &default_generator,
-                                      const std::string &default_arguments,
-                                      const unsigned int default_refinements)
+  GridDescription::GridDescription(const std::string &section,
+                                   const std::string &generator,
+                                   const std::string &arguments,
+                                   const unsigned int initial_refinements)
+    : section(section)
+    , generator(generator)
+    , arguments(arguments)
+    , initial_refinements(initial_refinements)
   {
-    prm.enter_subsection(section);
-    prm.declare_entry("Generator",
-                      default_generator,
-                      Patterns::Anything(),
-                      "Name of a deal.II GridGenerator function (e.g. hyper_rectangle, "
-                      "subdivided_hyper_rectangle, channel_with_cylinder, hyper_ball). "
-                      "Ignored when a mesh file is given.");
-    prm.declare_entry("Arguments",
-                      default_arguments,
-                      Patterns::Anything(),
-                      "Arguments of the generator, separated by colons, in the order of "
-                      "the C++ function (points as comma-separated coordinates), e.g. "
-                      "'0, 0 : 1, 1 : true' for hyper_rectangle.");
-    prm.declare_entry("Mesh file",
-                      "",
-                      Patterns::Anything(),
-                      "A gmsh .msh file to read instead of calling the generator. "
-                      "Relative paths are taken from the working directory.");
-    prm.declare_entry("Initial global refinements",
-                      std::to_string(default_refinements),
-                      Patterns::Integer(0, 12),
-                      "Number of global refinements of the coarse mesh.");
-    prm.declare_entry("Local refinement",
-                      "",
-                      Patterns::Anything(),
-                      "After the global refinements, refine the cells where an expression of "
-                      "the cell centre (x, y, z) is positive, once per expression; several "
-                      "expressions separated by '|' are applied in turn (e.g. "
-                      "'(x > 0.9) * (x < 1.2) * (y < 0.5)' refines that box once; "
-                      "'0.5 - abs(y - 3) | 0.3 - abs(y - 3)' a band twice, its middle more). "
-                      "Coordinates before the vertex transformation. Empty: none.");
-    prm.declare_entry("Vertex transformation",
-                      "",
-                      Patterns::Anything(),
-                      "Moves every vertex after the refinement: dim expressions of x, y "
-                      "(, z) separated by ';', the new coordinates (e.g. 'x; y^2' grades a "
-                      "mesh towards y = 0). Empty: none. Edges stay straight (or follow the "
-                      "generator's manifold).");
-    prm.leave_subsection();
   }
 
 
 
   void
-  GridDescription::parse_parameters(ParameterHandler &prm, const std::string &name)
+  GridDescription::add_parameters(ParameterHandler &prm)
   {
-    section = name;
     prm.enter_subsection(section);
-    generator             = prm.get("Generator");
-    arguments             = prm.get("Arguments");
-    mesh_file             = prm.get("Mesh file");
-    initial_refinements   = prm.get_integer("Initial global refinements");
-    vertex_transformation = prm.get("Vertex transformation");
-    local_refinement      = prm.get("Local refinement");
+    prm.add_parameter("Generator",
+                      generator,
+                      "Name of a deal.II GridGenerator function (e.g. hyper_rectangle, "
+                      "subdivided_hyper_rectangle, channel_with_cylinder, hyper_ball). "
+                      "Ignored when a mesh file is given.",
+                      Patterns::Anything());
+    prm.add_parameter("Arguments",
+                      arguments,
+                      "Arguments of the generator, separated by colons, in the order of "
+                      "the C++ function (points as comma-separated coordinates), e.g. "
+                      "'0, 0 : 1, 1 : true' for hyper_rectangle.",
+                      Patterns::Anything());
+    prm.add_parameter("Mesh file",
+                      mesh_file,
+                      "A gmsh .msh file to read instead of calling the generator. "
+                      "Relative paths are taken from the working directory.",
+                      Patterns::Anything());
+    prm.add_parameter("Initial global refinements",
+                      initial_refinements,
+                      "Number of global refinements of the coarse mesh.",
+                      Patterns::Integer(0, 12));
+    prm.add_parameter("Local refinement",
+                      local_refinement,
+                      "After the global refinements, refine the cells where an expression of "
+                      "the cell centre (x, y, z) is positive, once per expression; several "
+                      "expressions separated by '|' are applied in turn (e.g. "
+                      "'(x > 0.9) * (x < 1.2) * (y < 0.5)' refines that box once; "
+                      "'0.5 - abs(y - 3) | 0.3 - abs(y - 3)' a band twice, its middle more). "
+                      "Coordinates before the vertex transformation. Empty: none.",
+                      Patterns::Anything());
+    prm.add_parameter("Vertex transformation",
+                      vertex_transformation,
+                      "Moves every vertex after the refinement: dim expressions of x, y "
+                      "(, z) separated by ';', the new coordinates (e.g. 'x; y^2' grades a "
+                      "mesh towards y = 0). Empty: none. Edges stay straight (or follow the "
+                      "generator's manifold).",
+                      Patterns::Anything());
     prm.leave_subsection();
   }
 

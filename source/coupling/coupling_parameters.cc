@@ -8,39 +8,26 @@ namespace ifem
   namespace coupling
   {
     void
-    CouplingParameters::declare_parameters(ParameterHandler &prm)
+    CouplingParameters::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Coupling");
       {
-        prm.declare_entry("Kernel",
-                          "rkpm",
-                          Patterns::Selection("rkpm|peskin|fe"),
+        prm.add_parameter("Kernel",
+                          kernel,
                           "The delta function that interpolates the fluid velocity to the "
                           "solid points and spreads their forces (the same for both). rkpm: "
                           "the paper's reproducing kernel (Eqs. 17-22), exact for linear "
                           "fields on any mesh; peskin: the 4-point function, uniform "
                           "Cartesian grids only; fe: the fluid shape functions of the cell "
-                          "holding the point.");
-        prm.declare_entry("Dilation",
-                          "2",
-                          Patterns::Double(0.5, 10),
+                          "holding the point.",
+                          Patterns::Selection("rkpm|peskin|fe"));
+        prm.add_parameter("Dilation",
+                          dilation,
                           "RKPM: the support half-width a of the cubic-spline window, in "
                           "units of the local fluid velocity-node spacing (cell size / "
                           "velocity degree); 1.5 ... 2.5 is usual, below 1 the moment matrix "
-                          "becomes singular.");
-      }
-      prm.leave_subsection();
-    }
-
-
-
-    void
-    CouplingParameters::parse_parameters(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Coupling");
-      {
-        kernel   = prm.get("Kernel");
-        dilation = prm.get_double("Dilation");
+                          "becomes singular.",
+                          Patterns::Double(0.5, 10));
       }
       prm.leave_subsection();
     }

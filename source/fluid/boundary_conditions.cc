@@ -87,29 +87,25 @@ namespace ifem
 
 
 
-    template <int dim>
     void
-    BoundaryConditions<dim>::declare_parameters(ParameterHandler &prm)
+    BoundaryConditionParameters::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Fluid boundary conditions");
       {
-        prm.declare_entry(
+        prm.add_parameter(
           "Dirichlet",
-          "",
-          Patterns::Anything(),
+          dirichlet,
           "Prescribed velocity: 'ids : components : expressions', several separated by "
           "'|'. Components: u, v, w or velocity; one expression of x, y, z, t per "
           "component, separated by ';'. Example: "
           "'0 : velocity : 4*U*y*(H-y)/H^2; 0 | 2, 3 : velocity : 0; 0'.");
-        prm.declare_entry("Traction",
-                          "",
-                          Patterns::Anything(),
+        prm.add_parameter("Traction",
+                          traction,
                           "Prescribed traction: 'ids : expressions' (dim expressions, ';'), "
                           "several separated by '|'. Boundaries named nowhere are "
                           "do-nothing (zero traction).");
-        prm.declare_entry("Constants",
-                          "",
-                          Patterns::Anything(),
+        prm.add_parameter("Constants",
+                          constants,
                           "Constants usable in the expressions: 'U = 0.3, H = 0.41'.");
       }
       prm.leave_subsection();
@@ -118,20 +114,15 @@ namespace ifem
 
 
     template <int dim>
-    void
-    BoundaryConditions<dim>::parse_parameters(ParameterHandler &prm)
+    BoundaryConditions<dim>::BoundaryConditions(const BoundaryConditionParameters &parameters)
     {
       using namespace expression_list;
-      dirichlet_conditions.clear();
-      traction_conditions.clear();
-      prm.enter_subsection("Fluid boundary conditions");
       const std::string dirichlet_entry = "Fluid boundary conditions/Dirichlet";
       const std::string traction_entry  = "Fluid boundary conditions/Traction";
       function_constants =
-        parse_constants(prm.get("Constants"), "Fluid boundary conditions/Constants");
-      const std::string dirichlet_string = prm.get("Dirichlet");
-      const std::string traction_string  = prm.get("Traction");
-      prm.leave_subsection();
+        parse_constants(parameters.constants, "Fluid boundary conditions/Constants");
+      const std::string &dirichlet_string = parameters.dirichlet;
+      const std::string &traction_string  = parameters.traction;
 
       std::set<types::boundary_id> seen;
       for (const auto &condition : split_conditions(dirichlet_string))

@@ -1,36 +1,40 @@
 #include <deal.II/base/utilities.h>
 
+#include <ifem/base/bound_parameters.h>
 #include <ifem/base/input_error.h>
 #include <ifem/fluid/flow_functionals.h>
+
+#include <sstream>
 
 namespace ifem
 {
   namespace fluid
   {
-    template <int dim>
     void
-    FlowFunctionals<dim>::declare_parameters(ParameterHandler &prm)
+    FlowFunctionalParameters::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Flow functionals");
       {
-        prm.declare_entry("Force boundary ids",
-                          "",
-                          Patterns::List(Patterns::Integer(0, 254)),
+        prm.add_parameter("Force boundary ids",
+                          force_ids,
                           "Boundary ids on which drag and lift coefficients "
-                          "c = 2 F / (rho U^2 L) are computed (x: drag, y: lift).");
-        prm.declare_entry("Reference velocity",
-                          "1",
-                          Patterns::Double(0),
-                          "U in the force coefficients (DFG: the mean inflow velocity).");
-        prm.declare_entry("Reference length",
-                          "1",
-                          Patterns::Double(0),
-                          "L in the force coefficients (DFG: the cylinder diameter).");
-        prm.declare_entry("Pressure points",
-                          "",
-                          Patterns::Anything(),
-                          "Points where the pressure is reported, coordinates separated by "
-                          "',' and points by ';'. With two or more, dp = p_0 - p_1 too.");
+                          "c = 2 F / (rho U^2 L) are computed (x: drag, y: lift).",
+                          Patterns::List(Patterns::Integer(0, 254)));
+        prm.add_parameter("Reference velocity",
+                          reference_velocity,
+                          "U in the force coefficients (DFG: the mean inflow velocity).",
+                          Patterns::Double(0));
+        prm.add_parameter("Reference length",
+                          reference_length,
+                          "L in the force coefficients (DFG: the cylinder diameter).",
+                          Patterns::Double(0));
+        bound_parameters::add_points(
+          prm,
+          "Pressure points",
+          "Flow functionals/Pressure points",
+          pressure_points,
+          "Points where the pressure is reported, coordinates separated by "
+          "',' and points by ';'. With two or more, dp = p_0 - p_1 too.");
       }
       prm.leave_subsection();
     }
@@ -38,41 +42,27 @@ namespace ifem
 
 
     template <int dim>
-    void
-    FlowFunctionals<dim>::parse_parameters(ParameterHandler &prm)
+    FlowFunctionals<dim>::FlowFunctionals(const FlowFunctionalParameters &parameters)
+      : force_ids(parameters.force_ids.begin(), parameters.force_ids.end())
+      , reference_velocity(parameters.reference_velocity)
+      , reference_length(parameters.reference_length)
     {
-      prm.enter_subsection("Flow functionals");
-      force_ids.clear();
-      for (const auto &s : Utilities::split_string_list(prm.get("Force boundary ids"), ','))
-        force_ids.push_back(static_cast<types::boundary_id>(Utilities::string_to_int(s)));
-      reference_velocity = prm.get_double("Reference velocity");
-      reference_length   = prm.get_double("Reference length");
       IFEM_CHECK_INPUT(force_ids.empty() || (reference_velocity > 0 && reference_length > 0),
                        "Flow functionals/Reference velocity and Reference length must be "
                        "positive when forces are asked for");
-      points.clear();
-      for (const auto &s : Utilities::split_string_list(prm.get("Pressure points"), ';'))
+      for (const auto &coordinates : parameters.pressure_points)
         {
-          const auto coords = Utilities::split_string_list(s, ',');
-          IFEM_CHECK_INPUT(coords.size() == dim,
-                           "Flow functionals/Pressure points: '" + s + "' does not have " +
-                             std::to_string(dim) + " coordinates");
+          std::ostringstream text;
+          for (unsigned int d = 0; d < coordinates.size(); ++d)
+            text << (d ? ", " : "") << coordinates[d];
+          IFEM_CHECK_INPUT(coordinates.size() == dim,
+                           "Flow functionals/Pressure points: '" + text.str() +
+                             "' does not have " + std::to_string(dim) + " coordinates");
           Point<dim> p;
           for (unsigned int d = 0; d < dim; ++d)
-            {
-              try
-                {
-                  p[d] = std::stod(coords[d]);
-                }
-              catch (...)
-                {
-                  throw InputError("Flow functionals/Pressure points: '" + coords[d] +
-                                   "' is not a number");
-                }
-            }
+            p[d] = coordinates[d];
           points.push_back(p);
         }
-      prm.leave_subsection();
     }
 
 

@@ -20,3 +20,5 @@ ifem_add_prm_test(NAME bad_solid_outside EXIT 1 DEBUG)
 ifem_add_script_test(NAME print_parameters LABEL input
   COMMAND bash -c "${_ifem} --print-parameters > printed.prm && ${NUMDIFF_EXECUTABLE} -q printed.prm ${CMAKE_CURRENT_SOURCE_DIR}/print_parameters.output && echo 'the same entries'"
   EXPECT "the same entries")
+# entries bound to members: printed defaults, parsed values, "yes", a bad number refused
+ifem_add_unit_test(NAME bound_parameters)

@@ -11,7 +11,7 @@
 #include <ifem/fluid/fluid_parameters.h>
 #include <ifem/app/run_options.h>
 #include <ifem/app/scene.h>
-#include <ifem/app/scene_parameters.h>
+#include <ifem/app/scene_input.h>
 
 namespace ifem
 {
@@ -26,9 +26,8 @@ namespace ifem
     class FluidScene : public Scene
     {
     public:
-      FluidScene(ParameterHandler      &prm,
-                 const SceneParameters &scene,
-                 const RunOptions      &options);
+      /** The scene @p input describes (which must outlive it). */
+      FluidScene(const SceneInput &input, const RunOptions &options);
 
       void
       run();
@@ -58,8 +57,8 @@ namespace ifem
       void
       print_functionals(const Run &run) const;
 
-      GridDescription                grid;
-      fluid::FluidParameters         fluid_parameters;
+      const GridDescription         &grid;
+      const fluid::FluidParameters  &fluid_parameters;
       fluid::BoundaryConditions<dim> boundary_conditions;
       fluid::FlowFunctionals<dim>    functionals;
       ConvergenceTable               convergence;

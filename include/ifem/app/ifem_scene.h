@@ -7,7 +7,7 @@
 #include <ifem/app/run_options.h>
 #include <ifem/app/scene.h>
 #include <ifem/app/scene_output.h>
-#include <ifem/app/scene_parameters.h>
+#include <ifem/app/scene_input.h>
 
 #include <ifem/base/grid_description.h>
 #include <ifem/coupling/coupling_parameters.h>
@@ -38,7 +38,8 @@ namespace ifem
     class IFEMScene : public Scene
     {
     public:
-      IFEMScene(ParameterHandler &prm, const SceneParameters &scene, const RunOptions &options);
+      /** The scene @p input describes (which must outlive it). */
+      IFEMScene(const SceneInput &input, const RunOptions &options);
 
       void
       run();
@@ -116,14 +117,14 @@ namespace ifem
                     const Timer                    &wall_clock,
                     const unsigned int              n_steps);
 
-      GridDescription                fluid_grid;
-      GridDescription                solid_grid;
-      fluid::FluidParameters         fluid_parameters;
-      fluid::BoundaryConditions<dim> boundary_conditions;
-      solid::MaterialParameters      material_parameters;
-      solid::SolidParameters         solid_parameters;
-      coupling::CouplingParameters   coupling_parameters;
-      IFEMParameters                 ifem_parameters;
+      const GridDescription              &fluid_grid;
+      const GridDescription              &solid_grid;
+      const fluid::FluidParameters       &fluid_parameters;
+      fluid::BoundaryConditions<dim>      boundary_conditions;
+      const solid::MaterialParameters    &material_parameters;
+      const solid::SolidParameters       &solid_parameters;
+      const coupling::CouplingParameters &coupling_parameters;
+      const IFEMParameters               &ifem_parameters;
     };
   } // namespace app
 } // namespace ifem

@@ -21,10 +21,13 @@ namespace ifem
      */
     struct SceneParameters
     {
-      static void
-      declare_parameters(ParameterHandler &prm);
+      /** Declares the entries of its subsections, each bound to its member. */
       void
-      parse_parameters(ParameterHandler &prm);
+      add_parameters(ParameterHandler &prm);
+
+      /** After parsing: refuses what the patterns cannot see, naming the entry. */
+      void
+      check() const;
 
       unsigned int dimension = 2;
       std::string  kind      = "fluid";
@@ -38,7 +41,7 @@ namespace ifem
       unsigned int          output_interval   = 10; ///< steps between VTU outputs; 0: none
       unsigned int          progress_interval = 10;
       unsigned int          subdivisions = 0; ///< of each cell in the VTU output; 0: the degree
-      std::set<std::string> output_fields;    ///< IFEM: "fluid", "solid", "particles"
+      std::set<std::string> output_fields = {"fluid", "solid", "particles"}; ///< IFEM scenes
       bool                  xdmf_output = false; ///< XDMF + HDF5 instead of VTU (not particles)
 
       unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none

@@ -10,7 +10,7 @@
 #include <ifem/base/step_agreement.h>
 #include <ifem/app/run_options.h>
 #include <ifem/app/scene.h>
-#include <ifem/app/scene_parameters.h>
+#include <ifem/app/scene_input.h>
 #include <ifem/solid/materials/material_parameters.h>
 #include <ifem/solid/solid_parameters.h>
 
@@ -28,9 +28,8 @@ namespace ifem
     class SolidScene : public Scene
     {
     public:
-      SolidScene(ParameterHandler      &prm,
-                 const SceneParameters &scene,
-                 const RunOptions      &options);
+      /** The scene @p input describes (which must outlive it). */
+      SolidScene(const SceneInput &input, const RunOptions &options);
 
       void
       run();
@@ -53,9 +52,9 @@ namespace ifem
       void
       run_dynamic(Run &run, StepAgreement &agreement, Timer &wall_clock, TimerOutput &timer);
 
-      GridDescription           grid;
-      solid::MaterialParameters material_parameters;
-      solid::SolidParameters    solid_parameters;
+      const GridDescription           &grid;
+      const solid::MaterialParameters &material_parameters;
+      const solid::SolidParameters    &solid_parameters;
     };
   } // namespace app
 } // namespace ifem

@@ -21,17 +21,21 @@ namespace ifem
    */
   struct GridDescription
   {
-    /** Declares the entries in the subsection @p section of @p prm. */
-    static void
-    declare_parameters(ParameterHandler  &prm,
-                       const std::string &section,
-                       const std::string &default_generator   = "hyper_cube",
-                       const std::string &default_arguments   = "0: 1: false",
-                       const unsigned int default_refinements = 3);
+    /** A description read from no section, with no generator (set the members). */
+    GridDescription() = default;
 
-    /** Reads the entries of the subsection @p section of @p prm (and remembers its name). */
+    /**
+     * A description that add_parameters() binds to the subsection @p section, with these
+     * defaults.
+     */
+    GridDescription(const std::string &section,
+                    const std::string &generator,
+                    const std::string &arguments,
+                    const unsigned int initial_refinements);
+
+    /** Declares the entries in the subsection named by `section`, bound to the members. */
     void
-    parse_parameters(ParameterHandler &prm, const std::string &section);
+    add_parameters(ParameterHandler &prm);
 
     /**
      * Fills @p tria (which must be empty). Throws InputError naming @p section when the

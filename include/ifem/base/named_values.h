@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
 #include <initializer_list>
@@ -15,7 +16,11 @@ namespace ifem
   /**
    * The names a parameter file gives the values of an enumeration, in one table: the
    * entry's pattern (a Patterns::Selection of the names, in the table's order) and the
-   * conversions both ways come from it, so that a name is written once.
+   * conversions both ways come from it, so that a name is written once. add_parameter()
+   * binds an entry to a member of that type, as ParameterHandler::add_parameter() does for
+   * numbers and strings.
+   *
+   * A table must outlive the handlers it is bound to (a namespace-scope constant).
    */
   template <typename Enum>
   class NamedValues
@@ -52,6 +57,21 @@ namespace ifem
           return v;
       AssertThrow(false, ExcMessage("'" + name + "' is none of " + selection()));
       return table.front().second;
+    }
+
+    /**
+     * Declares @p entry in the current subsection of @p prm with the pattern of these names
+     * and the name of @p member's value as its default, and sets @p member whenever the
+     * entry is read. @p member must outlive @p prm's parsing.
+     */
+    void
+    add_parameter(ParameterHandler  &prm,
+                  const std::string &entry,
+                  Enum              &member,
+                  const std::string &documentation) const
+    {
+      prm.declare_entry(entry, name(member), pattern(), documentation);
+      prm.add_action(entry, [this, &member](const std::string &text) { member = value(text); });
     }
 
     /** The name of @p value. */

@@ -19,10 +19,9 @@ namespace ifem
      */
     struct CouplingParameters
     {
-      static void
-      declare_parameters(ParameterHandler &prm);
+      /** Declares the entries of "Coupling", each bound to its member. */
       void
-      parse_parameters(ParameterHandler &prm);
+      add_parameters(ParameterHandler &prm);
 
       std::string kernel   = "rkpm";
       double      dilation = 2;

@@ -19,6 +19,21 @@ namespace ifem
   namespace fluid
   {
     /**
+     * The text of the subsection "Fluid boundary conditions", as a scene file states it;
+     * BoundaryConditions reads it (its documentation says the syntax).
+     */
+    struct BoundaryConditionParameters
+    {
+      /** Declares the entries, each bound to its member. */
+      void
+      add_parameters(ParameterHandler &prm);
+
+      std::string dirichlet;
+      std::string traction;
+      std::string constants;
+    };
+
+    /**
      * The fluid's boundary conditions as a scene file states them, in the subsection
      * "Fluid boundary conditions":
      *
@@ -39,10 +54,11 @@ namespace ifem
     class BoundaryConditions
     {
     public:
-      static void
-      declare_parameters(ParameterHandler &prm);
-      void
-      parse_parameters(ParameterHandler &prm);
+      /**
+       * The conditions @p parameters state. Throws InputError naming the entry when one is
+       * not understood or names a boundary id twice.
+       */
+      explicit BoundaryConditions(const BoundaryConditionParameters &parameters);
 
       /** Throws InputError if a condition names a boundary id not in @p mesh_ids. */
       void
@@ -109,8 +125,6 @@ namespace ifem
       std::vector<Dirichlet>        dirichlet_conditions;
       std::vector<Traction>         traction_conditions;
       std::map<std::string, double> function_constants;
-      std::vector<std::string>      dirichlet_text;
-      std::vector<std::string>      traction_text;
     };
 
   } // namespace fluid

@@ -13,6 +13,22 @@ namespace ifem
   namespace fluid
   {
     /**
+     * What the subsection "Flow functionals" asks for: the boundary ids of the force
+     * coefficients, their reference velocity and length, and the pressure points.
+     */
+    struct FlowFunctionalParameters
+    {
+      /** Declares the entries, each bound to its member. */
+      void
+      add_parameters(ParameterHandler &prm);
+
+      std::vector<unsigned int>        force_ids;
+      double                           reference_velocity = 1;
+      double                           reference_length   = 1;
+      std::vector<std::vector<double>> pressure_points;
+    };
+
+    /**
      * The scalar flow quantities a scene asks for, in the subsection "Flow functionals":
      * drag and lift coefficients on boundary ids, c = 2 F / (rho U^2 L) with a reference
      * velocity U and length L (the DFG benchmark's definition), pressures at points and the
@@ -22,10 +38,12 @@ namespace ifem
     class FlowFunctionals
     {
     public:
-      static void
-      declare_parameters(ParameterHandler &prm);
-      void
-      parse_parameters(ParameterHandler &prm);
+      /**
+       * The functionals @p parameters ask for. Throws InputError naming the entry when a
+       * pressure point does not have dim coordinates or the force coefficients' reference
+       * values are not positive.
+       */
+      explicit FlowFunctionals(const FlowFunctionalParameters &parameters);
 
       /** True when the scene asked for nothing. */
       bool

@@ -48,10 +48,17 @@ namespace ifem
      */
     struct FluidParameters
     {
-      static void
-      declare_parameters(ParameterHandler &prm);
+      /** Declares the entries of "Fluid", each bound to its member. */
       void
-      parse_parameters(ParameterHandler &prm);
+      add_parameters(ParameterHandler &prm);
+
+      /**
+       * After parsing: refuses what the patterns let through (a zero viscosity or density),
+       * naming the entry, and makes the steady scheme's convection Newton (the steady
+       * equations are solved by Newton whatever Convection says, unless it is none).
+       */
+      void
+      check();
 
       unsigned int velocity_degree = 2;
       unsigned int mapping_degree  = 2;

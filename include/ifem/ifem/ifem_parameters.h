@@ -22,10 +22,9 @@ namespace ifem
       semi_implicit   ///< F linearised about the start, taken at the new velocity
     };
 
-    static void
-    declare_parameters(ParameterHandler &prm);
+    /** Declares the entries of "IFEM", each bound to its member. */
     void
-    parse_parameters(ParameterHandler &prm);
+    add_parameters(ParameterHandler &prm);
 
     Scheme scheme = Scheme::explicit_force;
     /** How the fluid solves its system with the semi-implicit coupling's operator. */

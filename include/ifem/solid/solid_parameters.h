@@ -20,11 +20,13 @@ namespace ifem
      */
     struct SolidParameters
     {
-      static void
-      declare_parameters(ParameterHandler &prm);
-      template <int dim>
+      /** Declares the entries of "Solid", each bound to its member. */
       void
-      parse_parameters(ParameterHandler &prm);
+      add_parameters(ParameterHandler &prm);
+
+      /** After parsing: refuses a gravity or a tracked point without @p dim components. */
+      void
+      check(const unsigned int dim) const;
 
       unsigned int                     degree = 1;
       std::vector<types::boundary_id>  fixed_boundary_ids;

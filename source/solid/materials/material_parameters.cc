@@ -1,4 +1,5 @@
 #include <ifem/base/input_error.h>
+#include <ifem/base/named_values.h>
 #include <ifem/solid/materials/hooke.h>
 #include <ifem/solid/materials/law_material.h>
 #include <ifem/solid/materials/material_parameters.h>
@@ -12,46 +13,56 @@ namespace ifem
 {
   namespace solid
   {
+    namespace
+    {
+      const NamedValues<bool> constant_forms = {{"young poisson", true}, {"model", false}};
+      const NamedValues<bool> plane_models = {{"plane strain", false}, {"plane stress", true}};
+    } // namespace
+
+
+
     void
-    MaterialParameters::declare_parameters(ParameterHandler &prm)
+    MaterialParameters::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Solid material");
       {
-        prm.declare_entry("Model",
-                          "mooney rivlin",
-                          Patterns::Selection(
-                            "mooney rivlin|neo hookean|st venant kirchhoff|hooke"),
+        prm.add_parameter("Model",
+                          model,
                           "mooney rivlin: the paper's Eq. 14 (C1, C2, Bulk modulus); "
                           "neo hookean: C1 (J^-2/3 I1 - 3) + kappa/4 (J^2 - 1 - 2 ln J); "
                           "st venant kirchhoff: S = lambda tr(E) I + 2 mu E; hooke: the "
-                          "paper's Eq. 16, linear in the Green strain, rotated with the body.");
-        prm.declare_entry("Constants",
-                          "young poisson",
-                          Patterns::Selection("young poisson|model"),
-                          "young poisson: the model's constants follow from Young's modulus "
-                          "and Poisson's ratio (C1 = mu/2, C2 = 0, kappa = E/(3(1-2nu)), "
-                          "Lame lambda and mu); model: give the model's own constants "
-                          "(mooney rivlin: C1, C2, Bulk modulus; neo hookean: C1, Bulk "
-                          "modulus; st venant kirchhoff: Shear modulus, Lame lambda; hooke "
-                          "always takes Young's modulus and Poisson's ratio).");
-        prm.declare_entry("Young's modulus", "1e4", Patterns::Double(0), "E");
-        prm.declare_entry("Poisson's ratio",
-                          "0.3",
-                          Patterns::Double(-1, 0.5),
+                          "paper's Eq. 16, linear in the Green strain, rotated with the body.",
+                          Patterns::Selection(
+                            "mooney rivlin|neo hookean|st venant kirchhoff|hooke"));
+        constant_forms.add_parameter(
+          prm,
+          "Constants",
+          young_poisson,
+          "young poisson: the model's constants follow from Young's modulus "
+          "and Poisson's ratio (C1 = mu/2, C2 = 0, kappa = E/(3(1-2nu)), "
+          "Lame lambda and mu); model: give the model's own constants "
+          "(mooney rivlin: C1, C2, Bulk modulus; neo hookean: C1, Bulk "
+          "modulus; st venant kirchhoff: Shear modulus, Lame lambda; hooke "
+          "always takes Young's modulus and Poisson's ratio).");
+        prm.add_parameter("Young's modulus", young_modulus, "E", Patterns::Double(0));
+        prm.add_parameter("Poisson's ratio",
+                          poisson_ratio,
                           "nu; 0.5 only where the model stays finite (hooke in plane "
-                          "stress).");
-        prm.declare_entry("C1", "0", Patterns::Double(0), "Mooney-Rivlin / neo-Hookean C1.");
-        prm.declare_entry("C2", "0", Patterns::Double(0), "Mooney-Rivlin C2.");
-        prm.declare_entry("Bulk modulus", "0", Patterns::Double(0), "kappa.");
-        prm.declare_entry("Shear modulus", "0", Patterns::Double(0), "Lame mu.");
-        prm.declare_entry("Lame lambda", "0", Patterns::Double(0), "Lame lambda.");
-        prm.declare_entry("Plane model",
-                          "plane strain",
-                          Patterns::Selection("plane strain|plane stress"),
-                          "In 2D: plane strain (F_zz = 1, every model) or plane stress "
-                          "(sigma_zz = 0, the hooke model: the paper's Eq. 16). Ignored in "
-                          "3D.");
-        prm.declare_entry("Density", "1", Patterns::Double(0), "Solid density rho_s.");
+                          "stress).",
+                          Patterns::Double(-1, 0.5));
+        prm.add_parameter("C1", C1, "Mooney-Rivlin / neo-Hookean C1.", Patterns::Double(0));
+        prm.add_parameter("C2", C2, "Mooney-Rivlin C2.", Patterns::Double(0));
+        prm.add_parameter("Bulk modulus", bulk_modulus, "kappa.", Patterns::Double(0));
+        prm.add_parameter("Shear modulus", shear_modulus, "Lame mu.", Patterns::Double(0));
+        prm.add_parameter("Lame lambda", lame_lambda, "Lame lambda.", Patterns::Double(0));
+        plane_models.add_parameter(
+          prm,
+          "Plane model",
+          plane_stress,
+          "In 2D: plane strain (F_zz = 1, every model) or plane stress "
+          "(sigma_zz = 0, the hooke model: the paper's Eq. 16). Ignored in "
+          "3D.");
+        prm.add_parameter("Density", density, "Solid density rho_s.", Patterns::Double(0));
       }
       prm.leave_subsection();
     }
@@ -59,23 +70,8 @@ namespace ifem
 
 
     void
-    MaterialParameters::parse_parameters(ParameterHandler &prm)
+    MaterialParameters::check() const
     {
-      prm.enter_subsection("Solid material");
-      {
-        model         = prm.get("Model");
-        young_poisson = prm.get("Constants") == "young poisson";
-        young_modulus = prm.get_double("Young's modulus");
-        poisson_ratio = prm.get_double("Poisson's ratio");
-        C1            = prm.get_double("C1");
-        C2            = prm.get_double("C2");
-        bulk_modulus  = prm.get_double("Bulk modulus");
-        shear_modulus = prm.get_double("Shear modulus");
-        lame_lambda   = prm.get_double("Lame lambda");
-        plane_stress  = prm.get("Plane model") == "plane stress";
-        density       = prm.get_double("Density");
-      }
-      prm.leave_subsection();
       IFEM_CHECK_INPUT(density > 0, "Solid material/Density must be positive");
     }
 

@@ -18,10 +18,13 @@ namespace ifem
      */
     struct MaterialParameters
     {
-      static void
-      declare_parameters(ParameterHandler &prm);
+      /** Declares the entries of "Solid material", each bound to its member. */
       void
-      parse_parameters(ParameterHandler &prm);
+      add_parameters(ParameterHandler &prm);
+
+      /** After parsing: refuses a density the pattern lets through (zero). */
+      void
+      check() const;
 
       std::string model         = "mooney rivlin";
       bool        young_poisson = true;
