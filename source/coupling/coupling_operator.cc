@@ -30,7 +30,8 @@ namespace ifem
               mapping,
               [this](const typename DoFHandler<dim>::active_cell_iterator &cell) {
                 return kernel->reach(cell);
-              })
+              },
+              kernel->reach_field())
       , particles(dof_handler.get_triangulation(), mapping, 2 * dim)
     {
       kernel->check_nodes(nodes);

@@ -1,3 +1,4 @@
+#include <ifem/base/named_values.h>
 #include <ifem/coupling/coupling_parameters.h>
 #include <ifem/coupling/fe_kernel.h>
 #include <ifem/coupling/peskin_kernel.h>
@@ -7,6 +8,14 @@ namespace ifem
 {
   namespace coupling
   {
+    namespace
+    {
+      const NamedValues<ReachField> dilation_fields = {{"per cell", ReachField::per_cell},
+                                                       {"continuous", ReachField::continuous}};
+    } // namespace
+
+
+
     void
     CouplingParameters::add_parameters(ParameterHandler &prm)
     {
@@ -28,6 +37,16 @@ namespace ifem
                           "velocity degree); 1.5 ... 2.5 is usual, below 1 the moment matrix "
                           "becomes singular.",
                           Patterns::Double(0.5, 10));
+        dilation_fields.add_parameter(
+          prm,
+          "Dilation field",
+          dilation_field,
+          "RKPM: how the half-width a varies between fluid cells. per cell: a of the cell "
+          "holding the point, so that a point's support (and its weights) jump where it "
+          "crosses into a cell of another size; continuous: the Q1 interpolation of the means "
+          "of the cells' a at each mesh vertex (hanging vertices constrained), so that the "
+          "weights change continuously across refinement levels. Both reproduce linear "
+          "fields to round-off; on a uniform mesh they agree.");
       }
       prm.leave_subsection();
     }
@@ -40,7 +59,9 @@ namespace ifem
                   const FiniteElement<dim> &velocity_element)
     {
       if (parameters.kernel == "rkpm")
-        return std::make_unique<RKPMKernel<dim>>(parameters.dilation, velocity_element.degree);
+        return std::make_unique<RKPMKernel<dim>>(parameters.dilation,
+                                                 velocity_element.degree,
+                                                 parameters.dilation_field);
       if (parameters.kernel == "peskin")
         return std::make_unique<PeskinKernel<dim>>(velocity_element.degree);
       return std::make_unique<FEKernel<dim>>(velocity_element);

@@ -3,10 +3,13 @@
 
 #include <deal.II/dofs/dof_tools.h>
 
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <deal.II/grid/grid_tools.h>
 
+#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <ifem/base/owned_cell_boxes.h>
@@ -44,7 +47,9 @@ namespace ifem
       const DoFHandler<dim> &dof_handler,
       const Mapping<dim>    &mapping,
       const std::function<
-        Tensor<1, dim>(const typename DoFHandler<dim>::active_cell_iterator &)> &reach)
+        Tensor<1, dim>(const typename DoFHandler<dim>::active_cell_iterator &)> &reach,
+      const ReachField                                                           field)
+      : field(field)
     {
       const auto &fe = dof_handler.get_fe();
       nodes_per_cell = fe.base_element(0).n_dofs_per_cell();
@@ -54,6 +59,8 @@ namespace ifem
       Extents   extents;
       NodeOfDoF node_of_dof;
       add_own_nodes(dof_handler, mapping, reach, node_of_dof, extents);
+      if (field == ReachField::continuous)
+        make_reach_continuous(dof_handler, extents);
       import_nodes(dof_handler, extents.max_reach, node_of_dof);
 
       relevant = dof_handler.locally_owned_dofs();
@@ -146,6 +153,97 @@ namespace ifem
           }
       for (unsigned int d = 0; d < dim; ++d)
         extents.max_reach[d] = Utilities::MPI::max(extents.max_reach[d], comm);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidNodes<dim>::make_reach_continuous(const DoFHandler<dim> &dof_handler, Extents &extents)
+    {
+      // the vertex values as a continuous Q1 field, one component per direction
+      const auto         &triangulation = dof_handler.get_triangulation();
+      const MPI_Comm      comm          = dof_handler.get_communicator();
+      DoFHandler<dim>     vertex_dofs(triangulation);
+      const FESystem<dim> q1(FE_Q<dim>(1), dim);
+      vertex_dofs.distribute_dofs(q1);
+      const IndexSet           &owned    = vertex_dofs.locally_owned_dofs();
+      const IndexSet            relevant = DoFTools::extract_locally_relevant_dofs(vertex_dofs);
+      AffineConstraints<double> hanging(relevant);
+      DoFTools::make_hanging_node_constraints(vertex_dofs, hanging);
+      hanging.close();
+
+      // sums and counts over the cells around each vertex that is not hanging
+      TrilinosWrappers::MPI::Vector sum, count;
+      sum.reinit(owned, relevant, comm, true);
+      count.reinit(owned, relevant, comm, true);
+      std::vector<types::global_dof_index> cell_dofs(q1.n_dofs_per_cell());
+      for (const auto &cell : vertex_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(cell_dofs);
+            const Tensor<1, dim> &r = cell_reach[cell->active_cell_index()];
+            for (unsigned int i = 0; i < q1.n_dofs_per_cell(); ++i)
+              if (!hanging.is_constrained(cell_dofs[i]))
+                {
+                  sum[cell_dofs[i]] += r[q1.system_to_component_index(i).first];
+                  count[cell_dofs[i]] += 1;
+                }
+          }
+      sum.compress(VectorOperation::add);
+      count.compress(VectorOperation::add);
+      TrilinosWrappers::MPI::Vector mean(owned, comm);
+      for (const auto i : owned)
+        if (count[i] > 0)
+          mean[i] = sum[i] / count[i];
+      mean.compress(VectorOperation::insert);
+      hanging.distribute(mean);
+      TrilinosWrappers::MPI::Vector values(owned, relevant, comm);
+      values = mean;
+
+      // per owned cell: its vertex values, and its largest reach for the candidates
+      constexpr unsigned int n_vertices = GeometryInfo<dim>::vertices_per_cell;
+      vertex_reach.assign(cell_reach.size() * n_vertices, Tensor<1, dim>());
+      for (const auto &cell : vertex_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int c = cell->active_cell_index();
+            cell->get_dof_indices(cell_dofs);
+            Tensor<1, dim> largest;
+            for (unsigned int i = 0; i < q1.n_dofs_per_cell(); ++i)
+              {
+                const auto [d, v]                   = q1.system_to_component_index(i);
+                const double value                  = values[cell_dofs[i]];
+                vertex_reach[c * n_vertices + v][d] = value;
+                largest[d]                          = std::max(largest[d], value);
+              }
+            cell_reach[c] = largest;
+            for (unsigned int d = 0; d < dim; ++d)
+              extents.max_reach[d] = std::max(extents.max_reach[d], largest[d]);
+          }
+      for (unsigned int d = 0; d < dim; ++d)
+        extents.max_reach[d] = Utilities::MPI::max(extents.max_reach[d], comm);
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    FluidNodes<dim>::reach(const unsigned int c, const Point<dim> &x_unit) const
+    {
+      if (field == ReachField::per_cell)
+        return cell_reach[c];
+      // Q1 shape functions: vertex v sits at the corner whose coordinate d is bit d of v
+      constexpr unsigned int n_vertices = GeometryInfo<dim>::vertices_per_cell;
+      Tensor<1, dim>         a;
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        {
+          double N = 1;
+          for (unsigned int d = 0; d < dim; ++d)
+            N *= ((v >> d) & 1) ? x_unit[d] : 1 - x_unit[d];
+          a += N * vertex_reach[c * n_vertices + v];
+        }
+      return a;
     }
 
 

@@ -30,9 +30,12 @@ namespace ifem
 
 
     template <int dim>
-    RKPMKernel<dim>::RKPMKernel(const double dilation, const unsigned int fluid_degree)
+    RKPMKernel<dim>::RKPMKernel(const double       dilation,
+                                const unsigned int fluid_degree,
+                                const ReachField   field)
       : dilation(dilation)
       , fluid_degree(fluid_degree)
+      , field(field)
     {
     }
 
@@ -66,8 +69,8 @@ namespace ifem
                              const FluidNodes<dim>                        &nodes,
                              std::vector<std::pair<unsigned int, double>> &row) const
     {
-      constexpr unsigned int n          = dim + 1;
-      const Tensor<1, dim>  &a          = nodes.reach(point.cell->active_cell_index());
+      constexpr unsigned int n = dim + 1;
+      const Tensor<1, dim>   a = nodes.reach(point.cell->active_cell_index(), point.x_unit);
       const auto             candidates = nodes.candidates(point.cell->active_cell_index());
 
       // windows and the moment matrix, with H scaled by a (phi does not change)

@@ -10,3 +10,9 @@ ifem_add_unit_test(NAME coupling_kernels ABS 1e-12 REL 1e-3)
 # 1e-10 on 12 digits), a point leaving the box stops the run naming it
 ifem_add_unit_test(NAME coupling_moving ABS 1e-12 REL 1e-10 DEBUG)
 ifem_add_unit_test(NAME coupling_moving NPROC 2 ABS 1e-12 REL 1e-10)
+# --- coupling: RKPM across a refinement level jump, dilation per cell and continuous:
+# reproduction to round-off either way (ABS 1e-12), the weights' jump across the level
+# boundary and their slope along a path across it (yes/no against stated bounds); on 2 ranks
+# the same lines (the jump and the hanging vertices on a subdomain boundary)
+ifem_add_unit_test(NAME coupling_level_jump ABS 1e-12 REL 1e-3 DEBUG)
+ifem_add_unit_test(NAME coupling_level_jump NPROC 2 ABS 1e-12 REL 1e-3)

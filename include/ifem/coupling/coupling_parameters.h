@@ -15,7 +15,7 @@ namespace ifem
   {
     /**
      * The coupling's kernel from the subsection "Coupling": which delta function, and the
-     * RKPM dilation in units of the local fluid node spacing.
+     * RKPM dilation in units of the local fluid node spacing, per cell or continuous.
      */
     struct CouplingParameters
     {
@@ -25,6 +25,8 @@ namespace ifem
 
       std::string kernel   = "rkpm";
       double      dilation = 2;
+      /** RKPM: the dilation per cell or continuous across cells (FluidNodes). */
+      ReachField dilation_field = ReachField::per_cell;
     };
 
     /**

@@ -60,6 +60,16 @@ namespace ifem
       virtual double
       half_width() const = 0;
 
+      /**
+       * Whether the support's size is the cell's own or continuous across cells
+       * (FluidNodes::ReachField); reach() gives the cell's values either way.
+       */
+      virtual ReachField
+      reach_field() const
+      {
+        return ReachField::per_cell;
+      }
+
       /** Half-width, per direction, of the support of a point in @p cell. */
       virtual Tensor<1, dim>
       reach(const typename DoFHandler<dim>::active_cell_iterator &cell) const = 0;

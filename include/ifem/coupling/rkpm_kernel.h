@@ -16,7 +16,11 @@ namespace ifem
      *
      * so that sum_J phi_J(x) = 1 and sum_J phi_J(x) x_J = x to round-off on any grid where
      * M is invertible. The dilation a_d = (Coupling/Dilation) times the local fluid node
-     * spacing in direction d (the extent of the point's cell divided by the velocity degree).
+     * spacing in direction d (the extent of the point's cell divided by the velocity degree),
+     * or, with a continuous dilation field, the Q1 interpolation of its means at the mesh
+     * vertices (FluidNodes::ReachField): reproduction holds for any a(x), since the moment
+     * matrix is formed with the a of the point, and a continuous a keeps phi continuous
+     * where a point crosses into a cell of another size.
      * A moment matrix with a condition number above 1e10 (too few nodes in the support)
      * stops the run with the point's position.
      */
@@ -24,7 +28,9 @@ namespace ifem
     class RKPMKernel : public Kernel<dim>
     {
     public:
-      RKPMKernel(const double dilation, const unsigned int fluid_degree);
+      RKPMKernel(const double       dilation,
+                 const unsigned int fluid_degree,
+                 const ReachField   field = ReachField::per_cell);
 
       std::string
       name() const override
@@ -37,6 +43,12 @@ namespace ifem
       half_width() const override
       {
         return dilation;
+      }
+
+      ReachField
+      reach_field() const override
+      {
+        return field;
       }
 
       Tensor<1, dim>
@@ -54,6 +66,7 @@ namespace ifem
     private:
       double       dilation;
       unsigned int fluid_degree;
+      ReachField   field;
     };
   } // namespace coupling
 } // namespace ifem
