@@ -5,6 +5,8 @@
 
 #include <deal.II/base/quadrature_lib.h>
 
+#include <deal.II/distributed/solution_transfer.h>
+
 #include <deal.II/dofs/dof_tools.h>
 
 #include <deal.II/fe/fe_q.h>
@@ -77,7 +79,59 @@ namespace ifem
       boundary_conditions.set_time(start_time);
       if (body_force)
         body_force->set_time(start_time);
+      setup_mesh_dependent();
 
+      VectorType owned(locally_owned_dofs, mpi_communicator);
+      start_mismatch = mismatch_with_dirichlet_data(owned);
+      current_constraints.distribute(owned);
+      present_solution = owned;
+      old_solution     = owned;
+      accept_solution();
+      matrix_is_factorised = false;
+      n_steps_taken        = 0;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::execute_refinement()
+    {
+      TimerOutput::Scope scope(timer, "fluid: regrid");
+      AssertThrow(!added_solver,
+                  ExcMessage("the fluid mesh cannot be refined while an added operator is "
+                             "set (its matrix lives on the old mesh)"));
+      // the solution and its BDF2 history level, carried to the new mesh
+      parallel::distributed::SolutionTransfer<dim, VectorType> transfer(dof_handler);
+      triangulation.prepare_coarsening_and_refinement();
+      transfer.prepare_for_coarsening_and_refinement(
+        std::vector<const VectorType *>{&present_solution, &old_solution});
+      triangulation.execute_coarsening_and_refinement();
+      setup_mesh_dependent();
+
+      VectorType              present(locally_owned_dofs, mpi_communicator);
+      VectorType              old(locally_owned_dofs, mpi_communicator);
+      std::vector<VectorType *> transferred{&present, &old};
+      transfer.interpolate(transferred);
+      // hanging nodes conforming; the present state takes the Dirichlet data of its time,
+      // the older one keeps its (transferred) boundary values
+      current_constraints.distribute(present);
+      AffineConstraints<double> hanging(locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+      hanging.close();
+      hanging.distribute(old);
+      present_solution = present;
+      old_solution     = old;
+      accept_solution();
+      matrix_is_factorised = false;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokes<dim>::setup_mesh_dependent()
+    {
       std::set<types::boundary_id> mesh_ids;
       for (const auto id : triangulation.get_boundary_ids())
         mesh_ids.insert(id);
@@ -87,7 +141,7 @@ namespace ifem
 
       point_cache.clear(); // (re)built for this mesh on first use
       boundary_force_data.clear();
-      // the mesh is fixed: compute the mapping's support points (manifold queries) once
+      // the mapping's support points (manifold queries), once per mesh
       mapping.initialize(MappingQ<dim>(parameters.mapping_degree), triangulation);
       dof_handler.distribute_dofs(fe);
       std::vector<unsigned int> block_component(dim + 1, 0);
@@ -140,15 +194,6 @@ namespace ifem
                       &evaluation_point,
                       &normalised_solution})
         v->reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
-
-      VectorType owned(locally_owned_dofs, mpi_communicator);
-      start_mismatch = mismatch_with_dirichlet_data(owned);
-      current_constraints.distribute(owned);
-      present_solution = owned;
-      old_solution     = owned;
-      accept_solution();
-      matrix_is_factorised = false;
-      n_steps_taken        = 0;
     }
 
 

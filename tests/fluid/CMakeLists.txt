@@ -24,3 +24,9 @@ ifem_add_prm_test(NAME unstable_imex_stops EXIT 2 DEBUG)
 ifem_add_prm_test(NAME gmsh_mesh ABS 1e-8 DEBUG)
 # --- MPI: a transient run on 2 ranks gives the serial numbers -----------------------------
 ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)
+# --- fluid: the state across a regrid (refine, coarsen back): energy, ||div v|| and the wall
+# flux the same to round-off (ABS 1e-12 on the printed relative differences), two steps with a
+# round trip between them equal to two without, a step on the refined mesh (regression
+# values, 6 and 2 digits); on 2 ranks the same lines
+ifem_add_unit_test(NAME fluid_regrid ABS 1e-12 REL 1e-6 DEBUG)
+ifem_add_unit_test(NAME fluid_regrid NPROC 2 ABS 1e-12 REL 1e-6)

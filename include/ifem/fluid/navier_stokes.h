@@ -80,6 +80,20 @@ namespace ifem
       void
       setup(const double start_time = 0);
 
+      /**
+       * Refines and coarsens the triangulation as its cells' flags say (set by the caller),
+       * carries the solution and its history level (BDF2's v^{n-1}) to the new mesh
+       * (parallel::distributed::SolutionTransfer: exact where cells are only refined, since
+       * the coarse Taylor-Hood fields are in the refined space), and rebuilds what depends
+       * on the mesh: the mapping's cache, DoFs, constraints (hanging nodes; Dirichlet data
+       * at the current time for the present state), sparsity and matrices; the next step
+       * factorises anew. The time, the step count and the BDF2 start are kept. Collective.
+       * Not while an added operator is set (the caller rebuilds it, and the coupling, on the
+       * new mesh).
+       */
+      void
+      execute_refinement();
+
       /** Sets the solution (and its history) to @p velocity (dim+1 components, p ignored). */
       void
       set_initial_velocity(const Function<dim> &velocity);
@@ -311,6 +325,12 @@ namespace ifem
       }
 
     private:
+      /**
+       * What depends on the mesh: the mapping's cache, DoFs, index sets, constraints,
+       * sparsity patterns, matrices and vectors (sized, not set).
+       */
+      void
+      setup_mesh_dependent();
       void
       make_constraints();
       /** impulsive_start() of the owned vector @p initial, before the constraints are set. */
