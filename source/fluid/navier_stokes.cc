@@ -109,8 +109,8 @@ namespace ifem
       triangulation.execute_coarsening_and_refinement();
       setup_mesh_dependent();
 
-      VectorType              present(locally_owned_dofs, mpi_communicator);
-      VectorType              old(locally_owned_dofs, mpi_communicator);
+      VectorType                present(locally_owned_dofs, mpi_communicator);
+      VectorType                old(locally_owned_dofs, mpi_communicator);
       std::vector<VectorType *> transferred{&present, &old};
       transfer.interpolate(transferred);
       // hanging nodes conforming; the present state takes the Dirichlet data of its time,
@@ -141,6 +141,12 @@ namespace ifem
 
       point_cache.clear(); // (re)built for this mesh on first use
       boundary_force_data.clear();
+      // the solvers refer to the matrices rebuilt below until they are destroyed (MUMPS reads
+      // its matrix in Amesos_Mumps::Destroy), and the Laplace AMG is that of the old mesh
+      direct_solver.reset();
+      direct_control.reset();
+      saddle_point_solver.clear();
+      matrix_is_factorised = false;
       // the mapping's support points (manifold queries), once per mesh
       mapping.initialize(MappingQ<dim>(parameters.mapping_degree), triangulation);
       dof_handler.distribute_dofs(fe);

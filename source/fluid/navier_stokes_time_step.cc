@@ -30,6 +30,7 @@ namespace ifem
       if (parameters.linear_solver == LinearSolver::direct)
         {
           TimerOutput::Scope scope(timer, "fluid: factorise (direct)");
+          direct_solver.reset(); // MUMPS refers to its matrix until it is destroyed
           direct_control = std::make_unique<SolverControl>(1, 0);
           direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
             *direct_control,

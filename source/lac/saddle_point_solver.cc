@@ -94,6 +94,16 @@ namespace ifem
 
 
 
+    void
+    SaddlePointSolver::clear()
+    {
+      amg.reset();
+      laplace_amg.reset();
+      laplace_coefficient = 0;
+    }
+
+
+
     unsigned int
     SaddlePointSolver::solve(const TrilinosWrappers::SparseMatrix &K,
                              VectorType                           &x,

@@ -11,6 +11,8 @@
 //   relative difference of the kinetic energies, below 1e-10.
 // - On the refined mesh (hanging nodes) a third step runs and keeps div v of the order it
 //   has on the uniform mesh (printed to 2 digits: a regression value).
+// - The same steps and regrids with FGMRES (relative tolerance 1e-8, its preconditioner's
+//   AMG hierarchies rebuilt on each mesh) give the direct solver's energy within 1e-7.
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
@@ -149,9 +151,10 @@ namespace
       return p;
     }
 
-    Run()
+    explicit Run(const fluid::LinearSolver solver = fluid::LinearSolver::direct)
       : boundary_conditions(walls())
     {
+      parameters.linear_solver = solver;
       GridGenerator::hyper_cube(tria, 0, 1, true);
       tria.refine_global(3);
       fluid =
@@ -205,4 +208,19 @@ main(int argc, char **argv)
   pcout << "third step on the refined mesh (" << a.tria.n_global_active_cells()
         << " cells): energy " << std::setprecision(6) << refined.energy << ", ||div v|| "
         << std::setprecision(2) << refined.divergence << "\n";
+
+  // the same three steps and regrids with FGMRES (its AMG hierarchies rebuilt for each mesh)
+  Run c(fluid::LinearSolver::fgmres);
+  c.fluid->advance(0.01);
+  regrid(*c.fluid, c.tria, true);
+  regrid(*c.fluid, c.tria, false);
+  c.fluid->advance(0.01);
+  regrid(*c.fluid, c.tria, true);
+  c.fluid->advance(0.01);
+  const double ec = measure(*c.fluid).energy;
+  pcout << "the same with FGMRES against the direct solver: energy differs by "
+        << (std::abs(ec - refined.energy) / refined.energy < 1e-7 ?
+              "less than 1e-7" :
+              one_digit(std::abs(ec - refined.energy) / refined.energy))
+        << "\n";
 }

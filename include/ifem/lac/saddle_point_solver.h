@@ -66,7 +66,8 @@ namespace ifem
     /**
      * FGMRES on a saddle-point system with the BlockTriangularPreconditioner: owns its AMG
      * hierarchies. initialize() builds the one of diag(A, M_p / (mu + gamma)) anew and that of
-     * diag(M_u, L_p) once (neither L_p nor M_u changes with the step); solve() throws
+     * diag(M_u, L_p) once per mesh (neither L_p nor M_u changes with the step; clear() when the
+     * mesh does); solve() throws
      * SolverControl::NoConvergence when FGMRES does not converge.
      */
     class SaddlePointSolver
@@ -98,6 +99,10 @@ namespace ifem
             const IndexSet                       &owned_pressure_dofs,
             const unsigned int                    max_iterations,
             const double                          relative_tolerance) const;
+
+      /** Releases both hierarchies (before the matrices change size: a new mesh). */
+      void
+      clear();
 
     private:
       std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
