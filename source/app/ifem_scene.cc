@@ -41,6 +41,7 @@ namespace ifem
       , solid_parameters(input.solid)
       , coupling_parameters(input.coupling)
       , ifem_parameters(input.ifem)
+      , mesh_adaptation(input.mesh_adaptation)
     {
       IFEM_CHECK_INPUT(fluid_parameters.time_scheme != fluid::TimeScheme::steady,
                        "Fluid/Time scheme: an IFEM scene moves in time (not 'steady')");
@@ -48,6 +49,20 @@ namespace ifem
                          ifem_parameters.tether_frequency > 0,
                        "IFEM/Tether frequency: must be positive, since Solid/Fixed boundary "
                        "ids names nodes to hold");
+      if (mesh_adaptation.enabled())
+        {
+          IFEM_CHECK_INPUT(fluid_grid.local_refinement.empty(),
+                           "Mesh adaptation/Levels: the mesh adaptation starts from a "
+                           "uniformly refined fluid grid; remove Fluid grid/Local refinement "
+                           "(the adaptation refines around the solid itself)");
+          IFEM_CHECK_INPUT(coupling_parameters.kernel != "peskin",
+                           "Mesh adaptation/Levels: the peskin kernel needs a uniform fluid "
+                           "grid; use Coupling/Kernel = rkpm or fe on an adapted mesh");
+          IFEM_CHECK_INPUT(scene.checkpoint_interval == 0 && !scene.resume,
+                           "Mesh adaptation/Levels: checkpoints of an adapted fluid mesh are "
+                           "not written in this version; set Checkpoint/Interval = 0 and "
+                           "Checkpoint/Resume = false, or Levels = 0");
+        }
     }
 
 
@@ -78,6 +93,7 @@ namespace ifem
       std::unique_ptr<solid::LagrangianSolid<dim>>     solid;
       typename IFEMSolver<dim>::Physics                physics;
       std::unique_ptr<coupling::CouplingOperator<dim>> coupling;
+      std::unique_ptr<SolidFollowingRefinement<dim>>   refinement; ///< Mesh adaptation
       std::unique_ptr<IFEMSolver<dim>>                 solver;
     };
 
@@ -155,9 +171,30 @@ namespace ifem
           coupling::create_kernel<dim>(coupling_parameters, fluid.get_fe().base_element(0)));
       }
 
+      if (mesh_adaptation.enabled())
+        model.refinement =
+          std::make_unique<SolidFollowingRefinement<dim>>(mesh_adaptation,
+                                                          fluid.get_dof_handler(),
+                                                          model.coupling->get_kernel());
+
       model.solver = std::make_unique<IFEMSolver<dim>>(
         fluid, solid, *model.coupling, ifem_parameters, physics, timer);
-      model.solver->initialise();
+      model.solver->initialise(model.refinement.get());
+      if (model.refinement)
+        {
+          const auto &r = *model.refinement;
+          pcout << "Mesh adaptation: levels " << r.base_level() << " ... " << r.top_level()
+                << " (finest cell " << std::setprecision(4) << r.finest_extent()[0];
+          for (unsigned int d = 1; d < dim; ++d)
+            pcout << " x " << r.finest_extent()[d];
+          pcout << "), margin " << mesh_adaptation.margin << " finest cells, regrid after "
+                << mesh_adaptation.regrid_fraction << " of one; at the start "
+                << model.triangulation.n_global_active_cells() << " cells, " << fluid.n_dofs()
+                << " fluid DoFs (uniform at the top level: "
+                << model.triangulation.n_global_coarse_cells() *
+                     (std::size_t(1) << (dim * r.top_level()))
+                << " cells)" << std::defaultfloat << "\n";
+        }
     }
 
 
@@ -385,6 +422,9 @@ namespace ifem
         }
       quantities.print(pcout, qoi);
       IdentityMismatch mismatch;
+      AdaptationRecord adaptation;
+      if (model.refinement)
+        adaptation.add(fluid, 0);
       // a failed step is undone on every rank together (or, if some ranks cannot be reached,
       // the job is ended): StepAgreement
       StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
@@ -408,8 +448,11 @@ namespace ifem
               record();
               if (ifem_parameters.check_power_identity)
                 mismatch.add(solver);
+              if (model.refinement && step < n_steps)
+                if (const unsigned int passes = solver.follow_solid(*model.refinement))
+                  adaptation.add(fluid, passes);
               if (output.progress_due(step, n_steps))
-                print_progress(step, used_dt, fluid, quantities, qoi, wall_clock);
+                print_progress(step, used_dt, fluid, adaptation, quantities, qoi, wall_clock);
               if (output.output_due(step, n_steps))
                 write_fields(model, output);
               if (output.checkpoint_due(step, n_steps))
@@ -442,7 +485,7 @@ namespace ifem
           pcout << "  output in " << output.directory() << ":" << output.series_files("")
                 << " (" << output.max_records() << " records each), solid_quantities.csv\n";
         }
-      print_summary(fluid, mismatch, wall_clock, n_steps);
+      print_summary(fluid, mismatch, adaptation, wall_clock, timer, n_steps);
     }
 
 
@@ -476,6 +519,7 @@ namespace ifem
     IFEMScene<dim>::print_progress(const unsigned int              step,
                                    const double                    dt,
                                    const fluid::NavierStokes<dim> &fluid,
+                                   const AdaptationRecord         &adaptation,
                                    const SolidQuantities<dim>     &quantities,
                                    const std::vector<double>      &qoi,
                                    const Timer                    &wall_clock)
@@ -488,6 +532,10 @@ namespace ifem
         pcout << (c ? ", " : "") << std::setprecision(4) << qoi[1 + dim + c];
       pcout << ")  " << (dim == 2 ? "area" : "volume") << " change = " << std::setprecision(2)
             << quantities.volume_change(qoi) << std::defaultfloat;
+      if (mesh_adaptation.enabled())
+        pcout << "  cells "
+              << fluid.get_dof_handler().get_triangulation().n_global_active_cells()
+              << ", regrids " << adaptation.regrids;
       if (options.print_timing)
         pcout << "  wall = " << std::fixed << std::setprecision(1) << wall_clock.wall_time()
               << " s" << std::defaultfloat;
@@ -510,11 +558,53 @@ namespace ifem
 
     template <int dim>
     void
+    IFEMScene<dim>::AdaptationRecord::add(const fluid::NavierStokes<dim> &fluid,
+                                          const unsigned int              n_passes)
+    {
+      const unsigned int cells =
+        fluid.get_dof_handler().get_triangulation().n_global_active_cells();
+      min_cells = std::min(min_cells, cells);
+      max_cells = std::max(max_cells, cells);
+      if (n_passes > 0)
+        {
+          ++regrids;
+          passes += n_passes;
+        }
+    }
+
+
+
+    template <int dim>
+    void
     IFEMScene<dim>::print_summary(const fluid::NavierStokes<dim> &fluid,
                                   const IdentityMismatch         &mismatch,
+                                  const AdaptationRecord         &adaptation,
                                   const Timer                    &wall_clock,
+                                  TimerOutput                    &timer,
                                   const unsigned int              n_steps)
     {
+      if (mesh_adaptation.enabled())
+        {
+          pcout << "  mesh adaptation: " << adaptation.regrids << " regrids in " << n_steps
+                << " steps (" << adaptation.passes << " refine/coarsen passes), "
+                << adaptation.min_cells << " ... " << adaptation.max_cells << " cells";
+          if (options.print_timing)
+            {
+              // the regrids' share: the fluid's transfer and set-up, the criterion and the
+              // coupling's rebuild (the start's adaptation included)
+              const auto times  = timer.get_summary_data(TimerOutput::total_wall_time);
+              double     regrid = 0;
+              for (const auto &name : {"fluid: regrid", "ifem: regrid (criterion, coupling)"})
+                if (const auto t = times.find(name); t != times.end())
+                  regrid += t->second;
+              pcout << ", " << std::fixed << std::setprecision(2) << regrid << " s ("
+                    << std::setprecision(1) << 100 * regrid / wall_clock.wall_time()
+                    << " % of the run, " << std::setprecision(1)
+                    << 1e3 * regrid / std::max(adaptation.regrids, 1u) << " ms per regrid)"
+                    << std::defaultfloat;
+            }
+          pcout << "\n";
+        }
       if (ifem_parameters.check_power_identity)
         pcout
           << "  power identity: max |F.v_s - b.v| / |F.v_s| over the steps = "

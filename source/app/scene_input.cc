@@ -28,6 +28,7 @@ namespace ifem
       solid.add_parameters(prm);
       coupling.add_parameters(prm);
       ifem.add_parameters(prm);
+      mesh_adaptation.add_parameters(prm);
     }
 
 
@@ -42,6 +43,8 @@ namespace ifem
           material.check();
           solid.check(scene.dimension);
         }
+      if (scene.kind == "ifem")
+        mesh_adaptation.check();
     }
   } // namespace app
 } // namespace ifem

@@ -26,20 +26,63 @@ namespace ifem
       , mapping(mapping)
       , communicator(dof_handler.get_communicator())
       , kernel(std::move(kernel_))
-      , nodes((kernel->check_mesh(dof_handler), dof_handler),
-              mapping,
-              [this](const typename DoFHandler<dim>::active_cell_iterator &cell) {
-                return kernel->reach(cell);
-              },
-              kernel->reach_field())
+      , nodes(make_nodes())
       , particles(dof_handler.get_triangulation(), mapping, 2 * dim)
     {
-      kernel->check_nodes(nodes);
+      setup_ranks();
+    }
+
+
+
+    template <int dim>
+    FluidNodes<dim>
+    CouplingOperator<dim>::make_nodes() const
+    {
+      kernel->check_mesh(dof_handler);
+      FluidNodes<dim> table(
+        dof_handler,
+        mapping,
+        [this](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+          return kernel->reach(cell);
+        },
+        kernel->reach_field());
+      kernel->check_nodes(table);
+      return table;
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::setup_ranks()
+    {
       const auto local_boxes = owned_cell_boxes(dof_handler.get_triangulation());
       global_boxes           = Utilities::MPI::all_gather(communicator, local_boxes);
       const IndexSet &owned  = dof_handler.locally_owned_dofs();
       ghosted.reinit(owned, nodes.relevant_dofs(), communicator);
       writable.reinit(owned, nodes.relevant_dofs(), communicator, true);
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::release_mesh()
+    {
+      particles.clear();
+      row_ids.clear();
+      row_offsets.assign(1, 0);
+      entries.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::mesh_changed()
+    {
+      nodes = make_nodes();
+      setup_ranks();
     }
 
 

@@ -58,9 +58,76 @@ namespace ifem
 
 
   template <int dim>
-  void
-  IFEMSolver<dim>::initialise()
+  unsigned int
+  IFEMSolver<dim>::refine_fluid_mesh(SolidFollowingRefinement<dim> &refinement)
   {
+    const auto         boxes      = current_cell_boxes(solid);
+    const unsigned int max_passes = 2 * (refinement.top_level() - refinement.base_level()) + 2;
+    unsigned int       passes     = 0;
+    for (;;)
+      {
+        {
+          TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
+          if (passes == max_passes || !refinement.mark(boxes))
+            break;
+          if (passes == 0)
+            {
+              coupling.release_mesh();
+              fluid.set_nodal_force(nullptr);
+              if (immersed_operator)
+                fluid.set_added_operator(nullptr);
+            }
+        }
+        const auto cells = fluid.get_dof_handler().get_triangulation().n_global_active_cells();
+        fluid.execute_refinement();
+        ++passes;
+        // the mesh's balance may keep flagged cells (p4est's 2:1 rule): a pass that changes
+        // nothing ends the loop
+        if (fluid.get_dof_handler().get_triangulation().n_global_active_cells() == cells)
+          break;
+      }
+    if (passes > 0)
+      {
+        TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
+        coupling.mesh_changed();
+        const MPI_Comm comm = fluid.get_dof_handler().get_communicator();
+        spread_force.reinit(fluid.locally_owned_dofs_set(), comm);
+        owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
+        received_force.reinit(fluid.locally_owned_dofs_set(), comm);
+      }
+    refinement.remember(current_points());
+    return passes;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  IFEMSolver<dim>::follow_solid(SolidFollowingRefinement<dim> &refinement)
+  {
+    if (!refinement.regrid_due(current_points()))
+      return 0;
+    const unsigned int passes = refine_fluid_mesh(refinement);
+    if (passes > 0)
+      {
+        {
+          TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
+          coupling.reinit(current_points());
+        }
+        if (immersed_operator)
+          fluid.set_added_operator(immersed_operator.get(), parameters.semi_implicit_solve);
+      }
+    return passes;
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::initialise(SolidFollowingRefinement<dim> *refinement)
+  {
+    if (refinement)
+      refine_fluid_mesh(*refinement);
     {
       TimerOutput::Scope scope(timer, "ifem: set-up");
       mass = solid.lumped_mass();

@@ -20,7 +20,7 @@ namespace ifem
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)
       for (unsigned int c = 0; c < dim; ++c)
         {
-          point_to_dof[dim * n + c]                 = solid.node_dofs(n)[c];
+          point_to_dof[dim * n + c]           = solid.node_dofs(n)[c];
           dof_to_point[solid.node_dofs(n)[c]] = dim * n + c;
         }
   }

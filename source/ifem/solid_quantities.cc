@@ -57,7 +57,8 @@ namespace ifem
 
   template <int dim>
   std::vector<double>
-  SolidQuantities<dim>::evaluate(const double time, const std::pair<double, double> &power) const
+  SolidQuantities<dim>::evaluate(const double                     time,
+                                 const std::pair<double, double> &power) const
   {
     Tensor<1, dim> x_c, v_c;
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)

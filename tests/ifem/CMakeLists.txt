@@ -71,3 +71,10 @@ ifem_add_script_test(NAME impulsive_start_agreement LABEL coupled
   COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/impulsive_start_agreement.py ${_ifem}
     ${CMAKE_CURRENT_SOURCE_DIR}/leaflet_impulsive_start.prm
   EXPECT "agree: yes")
+
+# The fluid mesh following a solid (issue 17): a disk carried down by 20 shifts, the mesh
+# refined around it and coarsened behind, the fluid's state exact across the regrids, the
+# identities of a step on the adapted mesh (solid_following_refinement.cc)
+ifem_add_unit_test(NAME solid_following_refinement ABS 1e-12 REL 1e-6 DEBUG)
+ifem_add_unit_test(NAME solid_following_refinement NPROC 2 ABS 1e-12 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_adaptive_short ABS 1e-10 REL 1e-6 DEBUG)

@@ -4,6 +4,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <limits>
+
 #include <ifem/app/run_options.h>
 #include <ifem/app/scene.h>
 #include <ifem/app/scene_output.h>
@@ -17,6 +19,7 @@
 #include <ifem/ifem/explicit_coupling_bound.h>
 #include <ifem/ifem/ifem_parameters.h>
 #include <ifem/ifem/ifem_solver.h>
+#include <ifem/ifem/mesh_adaptation_parameters.h>
 #include <ifem/ifem/solid_quantities.h>
 #include <ifem/solid/materials/material_parameters.h>
 #include <ifem/solid/solid_parameters.h>
@@ -56,6 +59,17 @@ namespace ifem
         /** Takes in the last step of @p solver. */
         void
         add(const IFEMSolver<dim> &solver);
+      };
+
+      /** What the mesh adaptation did over the run (the summary line). */
+      struct AdaptationRecord
+      {
+        unsigned int regrids = 0, passes = 0;
+        unsigned int min_cells = std::numeric_limits<unsigned int>::max(), max_cells = 0;
+
+        /** Takes in the mesh of @p fluid after @p passes passes. */
+        void
+        add(const fluid::NavierStokes<dim> &fluid, const unsigned int passes);
       };
 
       /** The indices of the output series (SceneOutput::add_series()). */
@@ -102,6 +116,7 @@ namespace ifem
       print_progress(const unsigned int              step,
                      const double                    dt,
                      const fluid::NavierStokes<dim> &fluid,
+                     const AdaptationRecord         &adaptation,
                      const SolidQuantities<dim>     &quantities,
                      const std::vector<double>      &qoi,
                      const Timer                    &wall_clock);
@@ -114,7 +129,9 @@ namespace ifem
       void
       print_summary(const fluid::NavierStokes<dim> &fluid,
                     const IdentityMismatch         &mismatch,
+                    const AdaptationRecord         &adaptation,
                     const Timer                    &wall_clock,
+                    TimerOutput                    &timer,
                     const unsigned int              n_steps);
 
       const GridDescription              &fluid_grid;
@@ -125,6 +142,7 @@ namespace ifem
       const solid::SolidParameters       &solid_parameters;
       const coupling::CouplingParameters &coupling_parameters;
       const IFEMParameters               &ifem_parameters;
+      const MeshAdaptationParameters     &mesh_adaptation;
     };
   } // namespace app
 } // namespace ifem

@@ -9,6 +9,7 @@
 #include <ifem/fluid/flow_functionals.h>
 #include <ifem/fluid/fluid_parameters.h>
 #include <ifem/ifem/ifem_parameters.h>
+#include <ifem/ifem/mesh_adaptation_parameters.h>
 #include <ifem/solid/materials/material_parameters.h>
 #include <ifem/solid/solid_parameters.h>
 
@@ -38,7 +39,7 @@ namespace ifem
 
       /**
        * After parsing: the checks of the modules that scene.kind builds (fluid: the fluid;
-       * solid: the material and the solid; ifem: all three).
+       * solid: the material and the solid; ifem: all three and the mesh adaptation).
        */
       void
       check_modules();
@@ -53,6 +54,7 @@ namespace ifem
       solid::SolidParameters             solid;
       coupling::CouplingParameters       coupling;
       IFEMParameters                     ifem;
+      MeshAdaptationParameters           mesh_adaptation;
     };
   } // namespace app
 } // namespace ifem

@@ -63,6 +63,20 @@ namespace ifem
       move(const std::vector<Point<dim>> &points);
 
       /**
+       * Before the fluid mesh changes: removes the particles and Phi (which refer to the
+       * cells). Until mesh_changed() and reinit(), the operator must not be used.
+       */
+      void
+      release_mesh();
+
+      /**
+       * After the fluid mesh (and its DoFHandler) changed: the node table, the ranks' cell
+       * boxes and the ghosted vectors anew. reinit() then inserts the points.
+       */
+      void
+      mesh_changed();
+
+      /**
        * Eq. 21: @p solid_values[dim I + c] = sum_J phi_J(x_I) v[dof(J, c)], the same full
        * vector on every rank. @p fluid is a fluid vector without ghost entries.
        */
@@ -133,6 +147,12 @@ namespace ifem
       }
 
     private:
+      /** The node table of the present mesh, with the kernel's checks. */
+      FluidNodes<dim>
+      make_nodes() const;
+      /** The ranks' cell boxes and the ghosted vectors of the present mesh. */
+      void
+      setup_ranks();
       void
       build_map();
       /** (Re)inserts all points as particles by a global search. */

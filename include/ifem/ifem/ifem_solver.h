@@ -9,6 +9,7 @@
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/ifem/ifem_parameters.h>
 #include <ifem/ifem/immersed_solid_operator.h>
+#include <ifem/ifem/solid_following_refinement.h>
 #include <ifem/io/checkpoint.h>
 #include <ifem/solid/lagrangian_solid.h>
 
@@ -74,10 +75,21 @@ namespace ifem
 
     /**
      * Step (1): puts the solid's nodes as particles on the fluid mesh, takes the solid's
-     * velocity from the fluid (Eq. 23e) and computes the first interaction force.
+     * velocity from the fluid (Eq. 23e) and computes the first interaction force. With
+     * @p refinement, the fluid mesh is first adapted to the solid's start position.
      */
     void
-    initialise();
+    initialise(SolidFollowingRefinement<dim> *refinement = nullptr);
+
+    /**
+     * Between steps: when the solid has moved far enough since the last adaptation
+     * (SolidFollowingRefinement::regrid_due), adapts the fluid mesh to it (the fluid's
+     * state transferred, the coupling and the semi-implicit operator rebuilt) and returns
+     * the number of refine/coarsen passes; 0 when the mesh stayed. The power identity of
+     * the next step holds on the new mesh (Phi and its transpose are rebuilt together).
+     */
+    unsigned int
+    follow_solid(SolidFollowingRefinement<dim> &refinement);
 
     /**
      * One step of length @p dt (steps 2-6). After an exception (RunAborted, or a solver's)
@@ -195,6 +207,14 @@ namespace ifem
 
     std::vector<Point<dim>>
     current_points() const;
+
+    /**
+     * Refines and coarsens the fluid mesh as @p refinement flags it until nothing is flagged,
+     * and rebuilds what refers to the fluid mesh (the coupling's node table, the fluid-sized
+     * vectors; not the particles: reinit() them). Returns the number of passes.
+     */
+    unsigned int
+    refine_fluid_mesh(SolidFollowingRefinement<dim> &refinement);
 
     fluid::NavierStokes<dim>        &fluid;
     solid::LagrangianSolid<dim>     &solid;

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <ifem/coupling/kernel.h>
+#include <ifem/ifem/mesh_adaptation_parameters.h>
+#include <ifem/solid/lagrangian_solid.h>
+
+#include <vector>
+
+namespace ifem
+{
+  /**
+   * The refinement criterion of a fluid mesh that follows the solid: a cell is wanted at
+   * the top level (the fluid grid's level + Mesh adaptation/Levels) when its bounding box,
+   * widened by the kernel's reach at the top level plus the margin, meets the bounding box
+   * of a solid cell in its current configuration; every other cell at the fluid grid's
+   * level. mark() sets the flags that move the mesh one level towards that; the caller
+   * executes them and marks again until nothing is flagged (the mesh's 2:1 balance grades
+   * the levels in between).
+   *
+   * The widening is that of the top level in every cell (the cell's extent and the
+   * kernel's reach halved per missing level), so that the wanted region does not depend on
+   * the mesh it is computed on and a refine-coarsen cycle cannot start.
+   *
+   * regrid_due() tells when the solid has moved far enough since the last adaptation
+   * (remember()) for the mesh to follow: a node displaced by more than the regrid fraction
+   * of the finest cell's extent in some direction.
+   */
+  template <int dim>
+  class SolidFollowingRefinement
+  {
+  public:
+    /**
+     * @p dof_handler is the fluid's, on its mesh as the fluid grid made it (uniformly
+     * refined: its level is the base); @p kernel gives the reach of a point in a cell. Both
+     * must outlive this object.
+     */
+    SolidFollowingRefinement(const MeshAdaptationParameters &parameters,
+                             const DoFHandler<dim>          &dof_handler,
+                             const coupling::Kernel<dim>    &kernel);
+
+    /**
+     * Flags the locally owned cells: refine a wanted cell below the top level, coarsen an
+     * unwanted one above the base. Returns whether any rank flagged a cell. Collective.
+     */
+    bool
+    mark(const std::vector<BoundingBox<dim>> &solid_boxes) const;
+
+    /** Whether a point moved more than the regrid fraction since remember(). */
+    bool
+    regrid_due(const std::vector<Point<dim>> &points) const;
+
+    /** The positions the next regrid_due() compares with. */
+    void
+    remember(const std::vector<Point<dim>> &points);
+
+    unsigned int
+    base_level() const
+    {
+      return base;
+    }
+    unsigned int
+    top_level() const
+    {
+      return base + parameters.levels;
+    }
+    /** The smallest cell extent per direction at the top level (over all ranks). */
+    const Tensor<1, dim> &
+    finest_extent() const
+    {
+      return finest;
+    }
+
+  private:
+    const MeshAdaptationParameters &parameters;
+    const DoFHandler<dim>          &dof_handler;
+    const coupling::Kernel<dim>    &kernel;
+    unsigned int                    base = 0;
+    Tensor<1, dim>                  finest;
+    std::vector<Point<dim>>         remembered;
+  };
+
+  /** The bounding boxes of the solid's cells in the current configuration (its vertices). */
+  template <int dim>
+  std::vector<BoundingBox<dim>>
+  current_cell_boxes(const solid::LagrangianSolid<dim> &solid);
+} // namespace ifem
