@@ -68,7 +68,13 @@ namespace ifem
       {
         {
           TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
-          if (passes == max_passes || !refinement.mark(boxes))
+          if (passes == max_passes)
+            break;
+          // a pass while cells must be refined (the solid's kernels need them), and the
+          // first also when only coarsening is flagged (behind the solid: the next regrid
+          // takes what this one leaves)
+          const auto flagged = refinement.mark(boxes);
+          if (!flagged.refine && (passes > 0 || !flagged.coarsen))
             break;
           if (passes == 0)
             {

@@ -58,7 +58,7 @@ namespace ifem
 
 
   template <int dim>
-  bool
+  typename SolidFollowingRefinement<dim>::Flagged
   SolidFollowingRefinement<dim>::mark(const std::vector<BoundingBox<dim>> &solid_boxes) const
   {
     namespace bgi   = boost::geometry::index;
@@ -77,7 +77,7 @@ namespace ifem
         }
       return tree.qbegin(bgi::intersects(BoundingBox<dim>({low, high}))) != tree.qend();
     };
-    bool any = false;
+    Flagged flagged;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -91,7 +91,7 @@ namespace ifem
           if (level < top_level() && wanted(cell->bounding_box(), widening))
             {
               cell->set_refine_flag();
-              any = true;
+              flagged.refine = true;
             }
           // coarsened only when the parent is unwanted as a whole (then so are all its
           // children: its box is the union of theirs) and all of them are active
@@ -103,11 +103,14 @@ namespace ifem
               if (siblings_active)
                 {
                   cell->set_coarsen_flag();
-                  any = true;
+                  flagged.coarsen = true;
                 }
             }
         }
-    return Utilities::MPI::logical_or(any, dof_handler.get_communicator());
+    const MPI_Comm comm = dof_handler.get_communicator();
+    flagged.refine      = Utilities::MPI::logical_or(flagged.refine, comm);
+    flagged.coarsen     = Utilities::MPI::logical_or(flagged.coarsen, comm);
+    return flagged;
   }
 
 

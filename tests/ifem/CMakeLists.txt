@@ -44,6 +44,14 @@ ifem_add_prm_test(NAME falling_disk_translated NPROC 2 ABS 1e-10 REL 1e-6)
 ifem_add_script_test(NAME falling_disk_richardson_within LABEL coupled PROCESSORS 2
   COMMAND bash -c "WITHIN=0.5 bash ${IFEM_BENCH}/falling_disk_richardson.sh"
   EXPECT "within 0.5 % of the exact Stokes value: yes")
+# The same recipe with the paper's RKPM kernel on fluid meshes that follow the disk (Mesh
+# adaptation, 1 and 2 levels above the shipped 20 x 100 grid, dt = 4e-4;
+# falling_disk_richardson.sh with MODE=adaptive): asserted within 0.2 % of the exact Stokes
+# value (measured +0.012 %; the single runs are -9.47 % and -4.69 % off, their ratio 2.00:
+# first order). About 45 s on 2 cores.
+ifem_add_script_test(NAME falling_disk_adaptive_within LABEL coupled PROCESSORS 2
+  COMMAND bash -c "MODE=adaptive WITHIN=0.2 bash ${IFEM_BENCH}/falling_disk_richardson.sh"
+  EXPECT "within 0.2 % of the exact Stokes value: yes")
 # The explicit and the semi-implicit coupling converge to each other as dt halves, at the
 # first order of the explicit coupling's lag (contrib/bench/scheme_convergence.py): the
 # coarse falling disk of falling_disk_short.prm to t = 0.008 at dt = 4e-4, 2e-4, 1e-4; the

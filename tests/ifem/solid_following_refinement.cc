@@ -175,7 +175,8 @@ main(int argc, char **argv)
     coupling::create_kernel<2>(coupling_parameters, fluid.get_fe().base_element(0)));
 
   MeshAdaptationParameters adaptation;
-  adaptation.levels = 2;
+  adaptation.levels          = 2;
+  adaptation.regrid_fraction = 0.5;
   SolidFollowingRefinement<2> refinement(adaptation,
                                          fluid.get_dof_handler(),
                                          coupling.get_kernel());

@@ -33,6 +33,6 @@ namespace ifem
     /** Width of the band beyond the kernels' reach, in finest cells. */
     double margin = 2;
     /** Adapt again when a solid node has moved this fraction of a finest cell. */
-    double regrid_fraction = 0.5;
+    double regrid_fraction = 1;
   };
 } // namespace ifem

@@ -44,11 +44,18 @@ namespace ifem
                              const DoFHandler<dim>          &dof_handler,
                              const coupling::Kernel<dim>    &kernel);
 
+    /** What mark() flagged, over all ranks. */
+    struct Flagged
+    {
+      bool refine  = false;
+      bool coarsen = false;
+    };
+
     /**
      * Flags the locally owned cells: refine a wanted cell below the top level, coarsen an
-     * unwanted one above the base. Returns whether any rank flagged a cell. Collective.
+     * unwanted one above the base whose siblings are all unwanted. Collective.
      */
-    bool
+    Flagged
     mark(const std::vector<BoundingBox<dim>> &solid_boxes) const;
 
     /** Whether a point moved more than the regrid fraction since remember(). */
