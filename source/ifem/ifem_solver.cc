@@ -75,7 +75,11 @@ namespace ifem
           // takes what this one leaves)
           const auto flagged = refinement.mark(boxes);
           if (!flagged.refine && (passes > 0 || !flagged.coarsen))
-            break;
+            {
+              for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
+                cell->clear_coarsen_flag(); // left for the next regrid
+              break;
+            }
           if (passes == 0)
             {
               coupling.release_mesh();

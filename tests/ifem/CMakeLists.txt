@@ -86,3 +86,4 @@ ifem_add_script_test(NAME impulsive_start_agreement LABEL coupled
 ifem_add_unit_test(NAME solid_following_refinement ABS 1e-12 REL 1e-6 DEBUG)
 ifem_add_unit_test(NAME solid_following_refinement NPROC 2 ABS 1e-12 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_adaptive_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short ABS 1e-10 REL 1e-6)
