@@ -41,17 +41,13 @@
 #include <random>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
 {
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   /** A vector field of the fluid's dim + 1 components (pressure 0). */
   template <int dim>

@@ -35,17 +35,13 @@
 #include <map>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
 {
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   template <int dim>
   struct LevelJump

@@ -34,6 +34,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
@@ -53,13 +55,7 @@ namespace
     }
   };
 
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   /** 200 points on a ring, rotated by @p angle about its centre, which moves with @p s. */
   std::vector<Point<2>>

@@ -35,17 +35,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
 {
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   /** v = curl psi, psi = sin^2(pi x) sin^2(pi y); pressure 0. */
   class Vortex : public Function<2>

@@ -46,17 +46,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
 {
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   /** v = curl psi, psi = sin^2(pi x) sin^2(pi y / 2): zero on the walls of [0,1] x [0,2]. */
   class Vortex : public Function<2>

@@ -16,6 +16,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
@@ -64,13 +66,7 @@ namespace
     return Q;
   }
 
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   template <int dim>
   void

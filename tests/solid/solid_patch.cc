@@ -27,17 +27,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "../test_output.h"
+
 using namespace ifem;
 
 namespace
 {
-  std::string
-  one_digit(const double x)
-  {
-    std::ostringstream s;
-    s << std::scientific << std::setprecision(0) << x;
-    return s.str();
-  }
+  using test::one_digit;
 
   /** The box of every check, mapped by a curved, non-affine map: every cell is a general
    * quadrilateral/hexahedron. */
