@@ -58,10 +58,6 @@ namespace ifem
           IFEM_CHECK_INPUT(coupling_parameters.kernel != "peskin",
                            "Mesh adaptation/Levels: the peskin kernel needs a uniform fluid "
                            "grid; use Coupling/Kernel = rkpm or fe on an adapted mesh");
-          IFEM_CHECK_INPUT(scene.checkpoint_interval == 0 && !scene.resume,
-                           "Mesh adaptation/Levels: checkpoints of an adapted fluid mesh are "
-                           "not written in this version; set Checkpoint/Interval = 0 and "
-                           "Checkpoint/Resume = false, or Levels = 0");
         }
     }
 
@@ -382,7 +378,11 @@ namespace ifem
                                              double(model.solid->n_dofs()),
                                              dt,
                                              scene.start_time};
-      const unsigned int first_step = scene.resume ? resume(solver, output, signature) + 1 : 1;
+      AdaptationRecord          adaptation;
+      if (model.refinement)
+        adaptation.add(fluid, 0);
+      const unsigned int first_step =
+        scene.resume ? resume(solver, output, signature, adaptation) + 1 : 1;
 
       {
         std::string names;
@@ -408,6 +408,8 @@ namespace ifem
       auto write_checkpoint = [&](const unsigned int step) {
         io::CheckpointData data;
         solver.save(data);
+        if (model.refinement)
+          data.arrays["scene/adaptation"] = adaptation.to_array();
         output.write_checkpoint(data, signature, step);
       };
 
@@ -422,9 +424,6 @@ namespace ifem
         }
       quantities.print(pcout, qoi);
       IdentityMismatch mismatch;
-      AdaptationRecord adaptation;
-      if (model.refinement)
-        adaptation.add(fluid, 0);
       // a failed step is undone on every rank together (or, if some ranks cannot be reached,
       // the job is ended): StepAgreement
       StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
@@ -449,7 +448,7 @@ namespace ifem
               if (ifem_parameters.check_power_identity)
                 mismatch.add(solver);
               if (model.refinement && step < n_steps)
-                if (const unsigned int passes = solver.follow_solid(*model.refinement))
+                if (const unsigned int passes = solver.follow_solid())
                   adaptation.add(fluid, passes);
               if (output.progress_due(step, n_steps))
                 print_progress(step, used_dt, fluid, adaptation, quantities, qoi, wall_clock);
@@ -466,16 +465,7 @@ namespace ifem
           write_fields(model, output);
           if (scene.checkpoint_interval)
             write_checkpoint(last_good_step);
-          pcout << "  run stopped after t = " << std::setprecision(6) << solver.time();
-          if (scene.output_interval && !fields.empty())
-            {
-              pcout << "; the last good state is the last record of"
-                    << output.series_files(output.directory() + "/");
-            }
-          if (scene.checkpoint_interval)
-            pcout << (scene.output_interval && !fields.empty() ? " and of " : "; it is in ")
-                  << output.checkpoint_file();
-          pcout << std::endl;
+          print_stop(solver.time(), output);
           throw;
         }
 
@@ -491,10 +481,29 @@ namespace ifem
 
 
     template <int dim>
+    void
+    IFEMScene<dim>::print_stop(const double time, const SceneOutput<dim> &output)
+    {
+      const bool fields = scene.output_interval && !scene.output_fields.empty();
+      pcout << "  run stopped after t = " << std::setprecision(6) << time;
+      if (fields)
+        {
+          pcout << "; the last good state is the last record of"
+                << output.series_files(output.directory() + "/");
+        }
+      if (scene.checkpoint_interval)
+        pcout << (fields ? " and of " : "; it is in ") << output.checkpoint_file();
+      pcout << std::endl;
+    }
+
+
+
+    template <int dim>
     unsigned int
     IFEMScene<dim>::resume(IFEMSolver<dim>           &solver,
                            SceneOutput<dim>          &output,
-                           const std::vector<double> &signature)
+                           const std::vector<double> &signature,
+                           AdaptationRecord          &adaptation)
     {
       unsigned int             step    = 0;
       const io::CheckpointData resumed = output.read_checkpoint(
@@ -507,6 +516,9 @@ namespace ifem
         },
         step);
       solver.load(resumed);
+      if (const auto counts = resumed.arrays.find("scene/adaptation");
+          counts != resumed.arrays.end())
+        adaptation.from_array(counts->second);
       pcout << "  resumed from " << output.checkpoint_file() << " at step " << step
             << ", t = " << std::setprecision(6) << solver.time() << "\n";
       return step;
@@ -570,6 +582,29 @@ namespace ifem
           ++regrids;
           passes += n_passes;
         }
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    IFEMScene<dim>::AdaptationRecord::to_array() const
+    {
+      return {double(regrids), double(passes), double(min_cells), double(max_cells)};
+    }
+
+
+
+    template <int dim>
+    void
+    IFEMScene<dim>::AdaptationRecord::from_array(const std::vector<double> &counts)
+    {
+      IFEM_CHECK_INPUT(counts.size() == 4,
+                       "Checkpoint/Resume: the checkpoint's adaptation record is damaged");
+      regrids   = static_cast<unsigned int>(counts[0]);
+      passes    = static_cast<unsigned int>(counts[1]);
+      min_cells = static_cast<unsigned int>(counts[2]);
+      max_cells = static_cast<unsigned int>(counts[3]);
     }
 
 

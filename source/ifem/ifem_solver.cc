@@ -59,27 +59,21 @@ namespace ifem
 
   template <int dim>
   unsigned int
-  IFEMSolver<dim>::refine_fluid_mesh(SolidFollowingRefinement<dim> &refinement)
+  IFEMSolver<dim>::refine_fluid_mesh(
+    const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark)
   {
-    const auto         boxes      = current_cell_boxes(solid);
-    const unsigned int max_passes = 2 * (refinement.top_level() - refinement.base_level()) + 2;
-    unsigned int       passes     = 0;
+    const unsigned int max_passes =
+      2 * (refinement->top_level() - refinement->base_level()) + 2;
+    unsigned int passes = 0;
     for (;;)
       {
         {
           TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
           if (passes == max_passes)
             break;
-          // a pass while cells must be refined (the solid's kernels need them), and the
-          // first also when only coarsening is flagged (behind the solid: the next regrid
-          // takes what this one leaves)
-          const auto flagged = refinement.mark(boxes);
-          if (!flagged.refine && (passes > 0 || !flagged.coarsen))
-            {
-              for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
-                cell->clear_coarsen_flag(); // left for the next regrid
-              break;
-            }
+          const auto flagged = mark(passes);
+          if (!flagged.refine && !flagged.coarsen)
+            break;
           if (passes == 0)
             {
               coupling.release_mesh();
@@ -105,7 +99,6 @@ namespace ifem
         owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
         received_force.reinit(fluid.locally_owned_dofs_set(), comm);
       }
-    refinement.remember(current_points());
     return passes;
   }
 
@@ -113,20 +106,53 @@ namespace ifem
 
   template <int dim>
   unsigned int
-  IFEMSolver<dim>::follow_solid(SolidFollowingRefinement<dim> &refinement)
+  IFEMSolver<dim>::adapt_to_solid()
   {
-    if (!refinement.regrid_due(current_points()))
-      return 0;
-    const unsigned int passes = refine_fluid_mesh(refinement);
-    if (passes > 0)
-      {
+    const auto         boxes  = current_cell_boxes(solid);
+    const unsigned int passes = refine_fluid_mesh([&](const unsigned int pass) {
+      // a pass while cells must be refined (the solid's kernels need them), and the first
+      // also when only coarsening is flagged (behind the solid: the next regrid takes what
+      // this one leaves)
+      auto flagged = refinement->mark(boxes);
+      if (pass > 0 && !flagged.refine && flagged.coarsen)
         {
-          TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
-          coupling.reinit(current_points());
+          for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
+            cell->clear_coarsen_flag(); // left for the next regrid
+          flagged.coarsen = false;
         }
-        if (immersed_operator)
-          fluid.set_added_operator(immersed_operator.get(), parameters.semi_implicit_solve);
-      }
+      return flagged;
+    });
+    refinement->remember(current_points());
+    return passes;
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::attach_to_new_mesh()
+  {
+    {
+      TimerOutput::Scope scope(timer, "ifem: regrid (criterion, coupling)");
+      coupling.reinit(current_points());
+    }
+    if (immersed_operator)
+      fluid.set_added_operator(immersed_operator.get(), parameters.semi_implicit_solve);
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  IFEMSolver<dim>::follow_solid()
+  {
+    Assert(refinement,
+           ExcMessage("follow_solid() needs a solver initialised with a refinement"));
+    if (!refinement->regrid_due(current_points()))
+      return 0;
+    const unsigned int passes = adapt_to_solid();
+    if (passes > 0)
+      attach_to_new_mesh();
     return passes;
   }
 
@@ -136,8 +162,9 @@ namespace ifem
   void
   IFEMSolver<dim>::initialise(SolidFollowingRefinement<dim> *refinement)
   {
+    this->refinement = refinement;
     if (refinement)
-      refine_fluid_mesh(*refinement);
+      adapt_to_solid();
     {
       TimerOutput::Scope scope(timer, "ifem: set-up");
       mass = solid.lumped_mass();
@@ -491,6 +518,44 @@ namespace ifem
     data.arrays["ifem/velocity"]      = io::to_std(state.velocity);
     data.arrays["ifem/old velocity"]  = io::to_std(state.old_velocity);
     data.arrays["ifem/force"]         = io::to_std(state.force);
+    if (refinement)
+      {
+        data.texts["ifem/fluid mesh"] = refinement->mesh_record();
+        auto &points                  = data.arrays["ifem/regrid positions"];
+        for (const auto &x : refinement->remembered_points())
+          for (unsigned int d = 0; d < dim; ++d)
+            points.push_back(x[d]);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::load_fluid_mesh(const io::CheckpointData &data)
+  {
+    const auto record = data.texts.find("ifem/fluid mesh");
+    IFEM_CHECK_INPUT((record != data.texts.end()) == (refinement != nullptr),
+                     std::string("Checkpoint/Resume: the checkpoint was written ") +
+                       (refinement ? "without" : "with") +
+                       " Mesh adaptation, this scene has it " + (refinement ? "on" : "off"));
+    if (!refinement)
+      return;
+    const unsigned int passes = refine_fluid_mesh(
+      [&](const unsigned int) { return refinement->mark_towards(record->second); });
+    IFEM_CHECK_INPUT(refinement->matches(record->second),
+                     "Checkpoint/Resume: the checkpoint's adapted fluid mesh is not one this "
+                     "scene's fluid grid and Mesh adaptation/Levels can make");
+    // the particles on the new mesh, at the checkpoint's positions
+    solid.displacement = io::from_std(data.array("ifem/displacement"));
+    if (passes > 0)
+      attach_to_new_mesh();
+    const auto             &flat = data.array("ifem/regrid positions");
+    std::vector<Point<dim>> points(flat.size() / dim);
+    for (unsigned int i = 0; i < points.size(); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        points[i][d] = flat[dim * i + d];
+    refinement->remember(points);
   }
 
 
@@ -499,6 +564,7 @@ namespace ifem
   void
   IFEMSolver<dim>::load(const io::CheckpointData &data)
   {
+    load_fluid_mesh(data);
     State       state   = get_state(); // for the vectors' layout
     const auto &present = data.array("ifem/fluid present");
     const auto &old     = data.array("ifem/fluid old");

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <sstream>
 
 namespace ifem
 {
@@ -25,6 +27,43 @@ namespace ifem
       for (unsigned int d = 0; d < dim; ++d)
         e[d] = box.get_boundary_points().second[d] - box.get_boundary_points().first[d];
       return e;
+    }
+
+
+
+    /** The words of @p text (separated by white space). */
+    std::set<std::string>
+    words(const std::string &text)
+    {
+      std::istringstream    in(text);
+      std::set<std::string> set;
+      for (std::string word; in >> word;)
+        set.insert(word);
+      return set;
+    }
+
+
+
+    /**
+     * The identifiers of the proper ancestors of the cells @p ids names. A CellId reads
+     * "<coarse cell>_<number of child indices>:<child indices>", one digit per level.
+     */
+    std::set<std::string>
+    ancestors(const std::set<std::string> &ids)
+    {
+      std::set<std::string> set;
+      for (const auto &id : ids)
+        {
+          const auto underscore = id.find('_');
+          const auto colon      = id.find(':');
+          AssertThrow(underscore != std::string::npos && colon != std::string::npos,
+                      ExcMessage("'" + id + "' is not a cell identifier"));
+          const std::string coarse  = id.substr(0, underscore);
+          const std::string indices = id.substr(colon + 1);
+          for (std::size_t n = 0; n < indices.size(); ++n)
+            set.insert(coarse + "_" + std::to_string(n) + ":" + indices.substr(0, n));
+        }
+      return set;
     }
   } // namespace
 
@@ -111,6 +150,76 @@ namespace ifem
     flagged.refine      = Utilities::MPI::logical_or(flagged.refine, comm);
     flagged.coarsen     = Utilities::MPI::logical_or(flagged.coarsen, comm);
     return flagged;
+  }
+
+
+
+  template <int dim>
+  std::string
+  SolidFollowingRefinement<dim>::mesh_record() const
+  {
+    std::vector<std::string> own;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        own.push_back(cell->id().to_string());
+    std::vector<std::string> all;
+    for (const auto &part : Utilities::MPI::all_gather(dof_handler.get_communicator(), own))
+      all.insert(all.end(), part.begin(), part.end());
+    std::sort(all.begin(), all.end());
+    std::string record;
+    for (const auto &id : all)
+      record += (record.empty() ? "" : " ") + id;
+    return record;
+  }
+
+
+
+  template <int dim>
+  typename SolidFollowingRefinement<dim>::Flagged
+  SolidFollowingRefinement<dim>::mark_towards(const std::string &record) const
+  {
+    const auto recorded = words(record);
+    const auto parents  = ancestors(recorded);
+    Flagged    flagged;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->clear_refine_flag();
+          cell->clear_coarsen_flag();
+          const std::string id = cell->id().to_string();
+          if (parents.count(id))
+            {
+              cell->set_refine_flag();
+              flagged.refine = true;
+            }
+          else if (!recorded.count(id) && cell->level() > 0)
+            {
+              // a descendant of a recorded cell (or of none, if the record is of another
+              // mesh: matches() tells)
+              cell->set_coarsen_flag();
+              flagged.coarsen = true;
+            }
+        }
+    const MPI_Comm comm = dof_handler.get_communicator();
+    flagged.refine      = Utilities::MPI::logical_or(flagged.refine, comm);
+    flagged.coarsen     = Utilities::MPI::logical_or(flagged.coarsen, comm);
+    return flagged;
+  }
+
+
+
+  template <int dim>
+  bool
+  SolidFollowingRefinement<dim>::matches(const std::string &record) const
+  {
+    const auto     recorded = words(record);
+    unsigned int   found    = 0;
+    const MPI_Comm comm     = dof_handler.get_communicator();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() && recorded.count(cell->id().to_string()))
+        ++found;
+    return Utilities::MPI::sum(found, comm) == recorded.size() &&
+           dof_handler.get_triangulation().n_global_active_cells() == recorded.size();
   }
 
 

@@ -87,3 +87,9 @@ ifem_add_unit_test(NAME solid_following_refinement ABS 1e-12 REL 1e-6 DEBUG)
 ifem_add_unit_test(NAME solid_following_refinement NPROC 2 ABS 1e-12 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_adaptive_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short ABS 1e-10 REL 1e-6)
+# A restart on an adapted mesh: the checkpoint of step 30 (after a regrid) resumed to the
+# end of falling_disk_adaptive_short.prm; its lines are the uninterrupted run's (the CSV
+# series of the two runs are equal to the last bit except v_x, which is round-off, 1e-16),
+# on one rank and on two
+ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half NPROC 2 ABS 1e-10 REL 1e-6)

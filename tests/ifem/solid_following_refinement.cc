@@ -204,7 +204,7 @@ main(int argc, char **argv)
       for (unsigned int n = 0; n < solid.n_nodes(); ++n)
         state.displacement[solid.node_dofs(n)[1]] -= 0.025;
       solver.set_state(state);
-      if (solver.follow_solid(refinement) > 0)
+      if (solver.follow_solid() > 0)
         ++regrids;
       if (shift % 10 == 0)
         report("after " + std::to_string(shift) + " shifts (" + std::to_string(regrids) +

@@ -70,6 +70,12 @@ namespace ifem
         /** Takes in the mesh of @p fluid after @p passes passes. */
         void
         add(const fluid::NavierStokes<dim> &fluid, const unsigned int passes);
+
+        /** The four counts, for a checkpoint, and back. */
+        std::vector<double>
+        to_array() const;
+        void
+        from_array(const std::vector<double> &counts);
       };
 
       /** The indices of the output series (SceneOutput::add_series()). */
@@ -103,13 +109,19 @@ namespace ifem
       run_steps(Model &model, const double dt, Timer &wall_clock, TimerOutput &timer);
 
       /**
-       * Continues from the checkpoint (Checkpoint/Resume): the solver's state and the
-       * output series; returns the step it was written after.
+       * Continues from the checkpoint (Checkpoint/Resume): the solver's state (with the
+       * adapted mesh), the output series and the adaptation's counts; returns the step it was
+       * written after.
        */
       unsigned int
       resume(IFEMSolver<dim>           &solver,
              SceneOutput<dim>          &output,
-             const std::vector<double> &signature);
+             const std::vector<double> &signature,
+             AdaptationRecord          &adaptation);
+
+      /** The line of a run stopped (RunAborted) after @p time: where its last good state is. */
+      void
+      print_stop(const double time, const SceneOutput<dim> &output);
 
       /** The progress line after @p step of size @p dt. */
       void

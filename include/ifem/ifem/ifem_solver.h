@@ -13,6 +13,7 @@
 #include <ifem/io/checkpoint.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -76,20 +77,23 @@ namespace ifem
     /**
      * Step (1): puts the solid's nodes as particles on the fluid mesh, takes the solid's
      * velocity from the fluid (Eq. 23e) and computes the first interaction force. With
-     * @p refinement, the fluid mesh is first adapted to the solid's start position.
+     * @p refinement (which must outlive the solver), the fluid mesh is first adapted to the
+     * solid's start position, follow_solid() adapts it as the solid moves, and checkpoints
+     * hold the adapted mesh.
      */
     void
     initialise(SolidFollowingRefinement<dim> *refinement = nullptr);
 
     /**
-     * Between steps: when the solid has moved far enough since the last adaptation
-     * (SolidFollowingRefinement::regrid_due), adapts the fluid mesh to it (the fluid's
-     * state transferred, the coupling and the semi-implicit operator rebuilt) and returns
-     * the number of refine/coarsen passes; 0 when the mesh stayed. The power identity of
-     * the next step holds on the new mesh (Phi and its transpose are rebuilt together).
+     * Between steps of a solver initialised with a SolidFollowingRefinement: when the solid
+     * has moved far enough since the last adaptation (regrid_due), adapts the fluid mesh to
+     * it (the fluid's state transferred, the coupling and the semi-implicit operator
+     * rebuilt) and returns the number of refine/coarsen passes; 0 when the mesh stayed. The
+     * power identity of the next step holds on the new mesh (Phi and its transpose are
+     * rebuilt together).
      */
     unsigned int
-    follow_solid(SolidFollowingRefinement<dim> &refinement);
+    follow_solid();
 
     /**
      * One step of length @p dt (steps 2-6). After an exception (RunAborted, or a solver's)
@@ -167,7 +171,10 @@ namespace ifem
     /** Adds the state to @p data (a checkpoint), under keys starting with "ifem/". */
     void
     save(io::CheckpointData &data) const;
-    /** Returns to the state saved in @p data (same meshes, same number of ranks). */
+    /**
+     * Returns to the state saved in @p data (same meshes, same number of ranks). With mesh
+     * adaptation the fluid mesh is first brought to the checkpoint's, cell for cell.
+     */
     void
     load(const io::CheckpointData &data);
 
@@ -209,12 +216,27 @@ namespace ifem
     current_points() const;
 
     /**
-     * Refines and coarsens the fluid mesh as @p refinement flags it until nothing is flagged,
-     * and rebuilds what refers to the fluid mesh (the coupling's node table, the fluid-sized
-     * vectors; not the particles: reinit() them). Returns the number of passes.
+     * Refines and coarsens the fluid mesh as @p mark flags it (its argument: the number of
+     * passes made) until it flags nothing or a pass changes nothing, and rebuilds what
+     * refers to the fluid mesh (the coupling's node table, the fluid-sized vectors; not the
+     * particles: reinit() them). Returns the number of passes.
      */
     unsigned int
-    refine_fluid_mesh(SolidFollowingRefinement<dim> &refinement);
+    refine_fluid_mesh(
+      const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark);
+    /** Adapts the fluid mesh to the solid's current position (the refinement's criterion). */
+    unsigned int
+    adapt_to_solid();
+    /** With mesh adaptation: the fluid mesh of a checkpoint, the positions of its last
+     * regrid. */
+    void
+    load_fluid_mesh(const io::CheckpointData &data);
+    /** After refine_fluid_mesh: the particles and the semi-implicit operator anew. */
+    void
+    attach_to_new_mesh();
+
+    /** The fluid mesh's adaptation; nullptr: none. */
+    SolidFollowingRefinement<dim> *refinement = nullptr;
 
     fluid::NavierStokes<dim>        &fluid;
     solid::LagrangianSolid<dim>     &solid;

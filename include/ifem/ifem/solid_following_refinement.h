@@ -10,6 +10,7 @@
 #include <ifem/ifem/mesh_adaptation_parameters.h>
 #include <ifem/solid/lagrangian_solid.h>
 
+#include <string>
 #include <vector>
 
 namespace ifem
@@ -30,6 +31,11 @@ namespace ifem
    * regrid_due() tells when the solid has moved far enough since the last adaptation
    * (remember()) for the mesh to follow: a node displaced by more than the regrid fraction
    * of the finest cell's extent in some direction.
+   *
+   * A checkpoint of an adapted mesh holds mesh_record(), the list of the active cells;
+   * a restart, on the mesh that its own start made, applies mark_towards() until nothing is
+   * flagged and then has the checkpoint's mesh cell for cell (matches()), with the same
+   * partition and DoF numbering on the same number of ranks.
    */
   template <int dim>
   class SolidFollowingRefinement
@@ -58,6 +64,25 @@ namespace ifem
     Flagged
     mark(const std::vector<BoundingBox<dim>> &solid_boxes) const;
 
+    /**
+     * The identifiers (CellId) of all active cells of the fluid mesh, over all ranks,
+     * sorted and separated by spaces; the same text on every rank. Collective.
+     */
+    std::string
+    mesh_record() const;
+
+    /**
+     * Flags the locally owned cells that take the mesh one level towards the one @p record
+     * describes: refine a cell that is an ancestor of a recorded cell, coarsen one that
+     * descends from a recorded cell. Collective.
+     */
+    Flagged
+    mark_towards(const std::string &record) const;
+
+    /** Whether the mesh's active cells are those of @p record. Collective. */
+    bool
+    matches(const std::string &record) const;
+
     /** Whether a point moved more than the regrid fraction since remember(). */
     bool
     regrid_due(const std::vector<Point<dim>> &points) const;
@@ -65,6 +90,13 @@ namespace ifem
     /** The positions the next regrid_due() compares with. */
     void
     remember(const std::vector<Point<dim>> &points);
+
+    /** The positions of the last remember(). */
+    const std::vector<Point<dim>> &
+    remembered_points() const
+    {
+      return remembered;
+    }
 
     unsigned int
     base_level() const
