@@ -12,6 +12,7 @@
 #include <ifem/fluid/fluid_setup.h>
 #include <ifem/app/ifem_scene.h>
 #include <ifem/app/scene_output.h>
+#include <ifem/ifem/coupling_points.h>
 #include <ifem/ifem/coupling_report.h>
 #include <ifem/ifem/ifem_solver.h>
 #include <ifem/ifem/solid_quantities.h>
@@ -49,6 +50,12 @@ namespace ifem
                          ifem_parameters.tether_frequency > 0,
                        "IFEM/Tether frequency: must be positive, since Solid/Fixed boundary "
                        "ids names nodes to hold");
+      IFEM_CHECK_INPUT(coupling_parameters.points ==
+                           coupling::CouplingParameters::Points::nodes ||
+                         ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force,
+                       "Coupling/Points: quadrature coupling points need IFEM/Coupling scheme "
+                       "= explicit in this version (the semi-implicit operator is built on the "
+                       "solid's nodes); use Points = nodes");
       if (mesh_adaptation.enabled())
         {
           IFEM_CHECK_INPUT(fluid_grid.local_refinement.empty(),
@@ -90,7 +97,9 @@ namespace ifem
       typename IFEMSolver<dim>::Physics                physics;
       std::unique_ptr<coupling::CouplingOperator<dim>> coupling;
       std::unique_ptr<SolidFollowingRefinement<dim>>   refinement; ///< Mesh adaptation
-      std::unique_ptr<IFEMSolver<dim>>                 solver;
+      QuadratureCouplingPoints<dim>    coupling_points;   ///< Coupling/Points = quadrature
+      double                           point_spacing = 0; ///< the fluid spacing they are for
+      std::unique_ptr<IFEMSolver<dim>> solver;
     };
 
 
@@ -172,6 +181,25 @@ namespace ifem
           std::make_unique<SolidFollowingRefinement<dim>>(mesh_adaptation,
                                                           fluid.get_dof_handler(),
                                                           model.coupling->get_kernel());
+
+      if (coupling_parameters.points == coupling::CouplingParameters::Points::quadrature)
+        {
+          // the fluid's node spacing where the solid will be: the finest level's
+          double h = node_spacing_range<dim>(model.triangulation,
+                                             fluid_parameters.velocity_degree,
+                                             mpi_communicator)
+                       .first;
+          if (model.refinement)
+            for (unsigned int d = 0; d < dim; ++d)
+              h = std::min(h,
+                           model.refinement->finest_extent()[d] /
+                             fluid_parameters.velocity_degree);
+          TimerOutput::Scope scope(timer, "ifem: set-up");
+          model.coupling_points =
+            make_quadrature_coupling_points(solid, h, coupling_parameters.point_density);
+          model.point_spacing = h;
+          model.coupling->set_point_map(model.coupling_points.map);
+        }
 
       model.solver = std::make_unique<IFEMSolver<dim>>(
         fluid, solid, *model.coupling, ifem_parameters, physics, timer);
@@ -272,6 +300,15 @@ namespace ifem
       }
       report.points_near_boundary = points_reaching_boundary(coupling, marks);
       pcout << describe_coupling<dim>(report, coupling, physics, ifem_parameters);
+      if (const auto &points = model.coupling_points; points.map)
+        pcout << "  coupling points: " << points.map->n_points()
+              << " Gauss points of the solid's " << solid.get_triangulation().n_active_cells()
+              << " cells, " << points.min_per_direction << " ... " << points.max_per_direction
+              << " per direction (Coupling/Point density " << coupling_parameters.point_density
+              << " per fluid node spacing " << std::setprecision(4) << model.point_spacing
+              << std::defaultfloat
+              << "); their forces the L2 projection of the nodal force, the nodes' velocity "
+                 "the L2 projection of theirs\n";
       if (explicit_coupling && !ifem_parameters.allow_unstable_time_step)
         check_explicit_time_step(bound, dt);
       return dt;

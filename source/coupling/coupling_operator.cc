@@ -103,7 +103,8 @@ namespace ifem
         if (!found.count(i))
           {
             std::ostringstream message;
-            message << "solid point " << i << " at (" << points[i]
+            message << (point_map ? "coupling point " : "solid point ") << i << " at ("
+                    << points[i]
                     << ") is outside the fluid domain (the solid must stay immersed)";
             throw RunAborted(message.str());
           }
@@ -143,9 +144,28 @@ namespace ifem
 
     template <int dim>
     void
-    CouplingOperator<dim>::reinit(const std::vector<Point<dim>> &points)
+    CouplingOperator<dim>::set_point_map(std::shared_ptr<const PointMap<dim>> map)
     {
-      n_solid_points = points.size();
+      point_map = std::move(map);
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    CouplingOperator<dim>::particle_positions(const std::vector<Point<dim>> &points) const
+    {
+      return point_map ? point_map->positions(points) : points;
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::reinit(const std::vector<Point<dim>> &solid_points)
+    {
+      const auto points = particle_positions(solid_points);
+      n_particles       = points.size();
       insert(points);
       build_map();
     }
@@ -154,15 +174,16 @@ namespace ifem
 
     template <int dim>
     void
-    CouplingOperator<dim>::move(const std::vector<Point<dim>> &points)
+    CouplingOperator<dim>::move(const std::vector<Point<dim>> &solid_points)
     {
-      AssertDimension(points.size(), n_solid_points);
+      const auto points = particle_positions(solid_points);
+      AssertDimension(points.size(), n_particles);
       for (auto &p : particles)
         p.set_location(points[p.get_id()]);
       particles.sort_particles_into_subdomains_and_cells();
       // a particle that moved beyond this rank's ghost layer in one step is lost to the
       // sort: then all are inserted again by a global search
-      if (particles.n_global_particles() < n_solid_points)
+      if (particles.n_global_particles() < n_particles)
         insert(points);
       build_map();
     }
@@ -226,15 +247,19 @@ namespace ifem
                                        Vector<double>                      &solid_values) const
     {
       ghosted = fluid;
-      solid_values.reinit(dim * n_solid_points);
+      Vector<double>  at_particles;
+      Vector<double> &values = point_map ? at_particles : solid_values;
+      values.reinit(dim * n_particles);
       for (unsigned int r = 0; r < row_ids.size(); ++r)
         for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
           {
             const auto &[J, phi] = entries[k];
             for (unsigned int c = 0; c < dim; ++c)
-              solid_values[dim * row_ids[r] + c] += phi * ghosted[nodes.dofs[J][c]];
+              values[dim * row_ids[r] + c] += phi * ghosted[nodes.dofs[J][c]];
           }
-      sum_over_ranks(solid_values, communicator);
+      sum_over_ranks(values, communicator);
+      if (point_map)
+        point_map->to_nodes(at_particles, solid_values);
     }
 
 
@@ -244,14 +269,18 @@ namespace ifem
     CouplingOperator<dim>::spread(const Vector<double>          &solid_forces,
                                   TrilinosWrappers::MPI::Vector &fluid_rhs) const
     {
-      AssertDimension(solid_forces.size(), dim * n_solid_points);
-      writable = 0;
+      AssertDimension(solid_forces.size(), dim * n_points());
+      Vector<double> at_particles;
+      if (point_map)
+        point_map->to_points(solid_forces, at_particles);
+      const Vector<double> &forces = point_map ? at_particles : solid_forces;
+      writable                     = 0;
       for (unsigned int r = 0; r < row_ids.size(); ++r)
         for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
           {
             const auto &[J, phi] = entries[k];
             for (unsigned int c = 0; c < dim; ++c)
-              writable[nodes.dofs[J][c]] += phi * solid_forces[dim * row_ids[r] + c];
+              writable[nodes.dofs[J][c]] += phi * forces[dim * row_ids[r] + c];
           }
       writable.compress(VectorOperation::add);
       fluid_rhs += writable;
@@ -289,9 +318,14 @@ namespace ifem
     void
     CouplingOperator<dim>::write_particles(io::OutputSeries     &series,
                                            const double          time,
-                                           const Vector<double> &velocity,
-                                           const Vector<double> &force)
+                                           const Vector<double> &solid_velocity,
+                                           const Vector<double> &solid_force)
     {
+      Vector<double> velocity(solid_velocity), force(solid_force);
+      if (point_map && velocity.size())
+        point_map->evaluate(solid_velocity, velocity);
+      if (point_map && force.size())
+        point_map->to_points(solid_force, force);
       for (auto &p : particles)
         {
           const auto id         = p.get_id();

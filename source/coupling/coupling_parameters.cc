@@ -12,6 +12,9 @@ namespace ifem
     {
       const NamedValues<ReachField> dilation_fields = {{"per cell", ReachField::per_cell},
                                                        {"continuous", ReachField::continuous}};
+      const NamedValues<CouplingParameters::Points> point_choices = {
+        {"nodes", CouplingParameters::Points::nodes},
+        {"quadrature", CouplingParameters::Points::quadrature}};
     } // namespace
 
 
@@ -47,6 +50,23 @@ namespace ifem
           "of the cells' a at each mesh vertex (hanging vertices constrained), so that the "
           "weights change continuously across refinement levels. Both reproduce linear "
           "fields to round-off; on a uniform mesh they agree.");
+        point_choices.add_parameter(
+          prm,
+          "Points",
+          points,
+          "Where the solid meets the fluid. nodes: the solid's nodes are the coupling points "
+          "(the paper's Eqs. 21-23); quadrature: Gauss points of the solid's cells, Point "
+          "density of them per fluid node spacing, the nodal force spread from them as its "
+          "L2 projection onto the solid's shape functions and the velocity interpolated to "
+          "them projected back onto the nodes (the power and momentum identities hold; "
+          "explicit coupling only).");
+        prm.add_parameter("Point density",
+                          point_density,
+                          "Points = quadrature: Gauss points per fluid velocity-node spacing "
+                          "(where the solid is: the finest level with Mesh adaptation) along "
+                          "a solid cell's largest extent, per direction; at least degree + 1 "
+                          "per direction in every cell.",
+                          Patterns::Double(0.1, 20));
       }
       prm.leave_subsection();
     }

@@ -98,8 +98,13 @@ namespace ifem
     const std::size_t  n_weights     = coupling.n_nonzeros();
 
     std::ostringstream out;
-    out << "Coupling: kernel " << coupling.get_kernel().name() << ", " << coupling.n_points()
-        << " solid points (the solid's nodes), " << n_weights << " weights; support ";
+    out << "Coupling: kernel " << coupling.get_kernel().name() << ", ";
+    if (coupling.get_point_map())
+      out << coupling.n_coupling_points() << " coupling points (for the solid's "
+          << coupling.n_points() << " nodes), ";
+    else
+      out << coupling.n_points() << " solid points (the solid's nodes), ";
+    out << n_weights << " weights; support ";
     if (fe_kernel)
       out << "the " << k_f + 1 << " nodes per direction of the cell holding the point\n";
     else

@@ -29,6 +29,10 @@ namespace ifem
                          "IFEM/Coupling scheme: the semi-implicit coupling runs on one MPI "
                          "rank in this version (its matrix needs every row of Phi on the "
                          "rank); run with one rank or use the explicit coupling");
+        IFEM_CHECK_INPUT(!coupling.get_point_map(),
+                         "Coupling/Points: quadrature coupling points need IFEM/Coupling "
+                         "scheme = explicit in this version (the semi-implicit operator is "
+                         "built on the solid's nodes); use Points = nodes");
         immersed_operator = std::make_unique<ImmersedSolidOperator<dim>>(coupling, solid);
       }
   }
@@ -361,7 +365,9 @@ namespace ifem
       {
         std::ostringstream message;
         message << e.what() << " at t = " << fluid.time()
-                << " (solid points are the solid's nodes, in order)";
+                << (coupling.get_point_map() ?
+                      " (coupling points are the solid cells' Gauss points, cell by cell)" :
+                      " (solid points are the solid's nodes, in order)");
         throw RunAborted(message.str());
       }
   }

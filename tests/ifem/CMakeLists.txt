@@ -93,3 +93,11 @@ ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short ABS 1e-10 REL 1
 # on one rank and on two
 ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half NPROC 2 ABS 1e-10 REL 1e-6)
+# Quadrature coupling points (Coupling/Points = quadrature): the map between the solid's
+# nodes and its cells' Gauss points (weights, positions, a linear field both ways, the
+# transpose, the momentum) and through the coupling on a fluid mesh (a linear velocity
+# reproduced at the nodes, the power identity); round-off printed with 1 digit (ABS 1e-12)
+ifem_add_unit_test(NAME coupling_points ABS 1e-12 REL 1e-6 DEBUG)
+ifem_add_unit_test(NAME coupling_points NPROC 2 ABS 1e-12 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_quadrature_short ABS 1e-10 REL 1e-6 DEBUG)
+ifem_add_prm_test(NAME falling_disk_quadrature_short NPROC 2 ABS 1e-10 REL 1e-6)

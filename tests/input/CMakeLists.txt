@@ -5,6 +5,7 @@
 ifem_add_prm_test(NAME bad_unknown_entry EXIT 1 DEBUG)
 ifem_add_prm_test(NAME bad_out_of_range EXIT 1 DEBUG)
 ifem_add_prm_test(NAME bad_adaptation_fraction EXIT 1)
+ifem_add_prm_test(NAME bad_quadrature_semi_implicit EXIT 1)
 ifem_add_prm_test(NAME bad_boundary_id EXIT 1 DEBUG)
 ifem_add_prm_test(NAME bad_mesh_file EXIT 1 DEBUG)
 ifem_add_prm_test(NAME bad_wrong_type EXIT 1 DEBUG)

@@ -11,6 +11,7 @@
 
 #include <ifem/coupling/fluid_nodes.h>
 #include <ifem/coupling/kernel.h>
+#include <ifem/coupling/point_map.h>
 #include <ifem/io/output_series.h>
 
 #include <memory>
@@ -52,8 +53,25 @@ namespace ifem
                        std::unique_ptr<Kernel<dim>> kernel);
 
       /**
-       * Inserts the solid points (the same list on every rank) as particles and builds Phi.
-       * A point outside the fluid domain stops the run naming the point and its position.
+       * Couples at the points of @p map instead of the solid points themselves (call before
+       * reinit()): the particles are the map's points, and interpolate() and spread() take
+       * and give the solid points' values through it (PointMap: the power and momentum
+       * identities hold through the map). nullptr: the solid points are the particles.
+       */
+      void
+      set_point_map(std::shared_ptr<const PointMap<dim>> map);
+
+      /** The map set by set_point_map(), or nullptr. */
+      const PointMap<dim> *
+      get_point_map() const
+      {
+        return point_map.get();
+      }
+
+      /**
+       * Inserts the solid points (the same list on every rank), or the map's points at
+       * their positions, as particles and builds Phi. A point outside the fluid domain stops
+       * the run naming the point and its position.
        */
       void
       reinit(const std::vector<Point<dim>> &points);
@@ -92,10 +110,18 @@ namespace ifem
       spread(const Vector<double>          &solid_forces,
              TrilinosWrappers::MPI::Vector &fluid_rhs) const;
 
+      /** The number of solid points (the size of interpolate()'s values, over dim). */
       unsigned int
       n_points() const
       {
-        return n_solid_points;
+        return point_map ? point_map->n_nodes() : n_particles;
+      }
+
+      /** The number of coupling points, the particles (the map's points, if one is set). */
+      unsigned int
+      n_coupling_points() const
+      {
+        return n_particles;
       }
 
       /** The number of rows of Phi this rank holds (its particles). */
@@ -104,7 +130,7 @@ namespace ifem
       {
         return row_ids.size();
       }
-      /** The solid point of local row @p r. */
+      /** The coupling point (particle) of local row @p r. */
       unsigned int
       local_row_point(const unsigned int r) const
       {
@@ -126,8 +152,9 @@ namespace ifem
       n_nonzeros() const;
 
       /**
-       * Writes the particles with @p velocity and @p force (dim values per point, full
-       * vectors) as a record of @p series at @p time.
+       * Writes the particles with @p velocity and @p force (dim values per solid point, full
+       * vectors; through a point map: the velocity field and the force at the map's points)
+       * as a record of @p series at @p time.
        */
       void
       write_particles(io::OutputSeries     &series,
@@ -155,6 +182,9 @@ namespace ifem
       setup_ranks();
       void
       build_map();
+      /** The particles' positions for the solid points @p points. */
+      std::vector<Point<dim>>
+      particle_positions(const std::vector<Point<dim>> &points) const;
       /** (Re)inserts all points as particles by a global search. */
       void
       insert(const std::vector<Point<dim>> &points);
@@ -169,7 +199,8 @@ namespace ifem
       FluidNodes<dim>                            nodes;
       Particles::ParticleHandler<dim>            particles;
       std::vector<std::vector<BoundingBox<dim>>> global_boxes;
-      unsigned int                               n_solid_points = 0;
+      unsigned int                               n_particles = 0;
+      std::shared_ptr<const PointMap<dim>>       point_map;
 
       // Phi in compressed rows: the local particles' ids and their (node, weight) pairs
       std::vector<unsigned int>                    row_ids;

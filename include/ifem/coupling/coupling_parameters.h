@@ -14,8 +14,9 @@ namespace ifem
   namespace coupling
   {
     /**
-     * The coupling's kernel from the subsection "Coupling": which delta function, and the
-     * RKPM dilation in units of the local fluid node spacing, per cell or continuous.
+     * The coupling from the subsection "Coupling": which delta function, the RKPM dilation
+     * in units of the local fluid node spacing (per cell or continuous), and the points
+     * at which the solid is coupled (its nodes, or the Gauss points of its cells).
      */
     struct CouplingParameters
     {
@@ -27,6 +28,16 @@ namespace ifem
       double      dilation = 2;
       /** RKPM: the dilation per cell or continuous across cells (FluidNodes). */
       ReachField dilation_field = ReachField::per_cell;
+
+      /** Where the coupling interpolates and spreads: the solid's nodes or Gauss points. */
+      enum class Points
+      {
+        nodes,
+        quadrature
+      };
+      Points points = Points::nodes;
+      /** Quadrature points: at least this many per fluid velocity-node spacing. */
+      double point_density = 2;
     };
 
     /**
