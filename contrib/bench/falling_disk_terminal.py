@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Terminal velocity of the falling disk from an IFEM run's solid_quantities.csv.
 
-Usage: falling_disk_terminal.py CSV [--mu 10] [--t0 0.05]
+Usage: falling_disk_terminal.py CSV [--mu 10] [--t0 0.05] [--within P]
 
 The centroid velocity of a disk settling in a channel approaches its terminal value
 exponentially (the flow across the channel develops on the viscous time W^2 rho / mu).
@@ -10,7 +10,8 @@ channel width from the end walls), and extrapolates v(t) = v_inf + A q^t by Aitk
 delta-squared rule on three equally spaced samples (the last one and two earlier ones).
 It prints the last velocity, the extrapolated one, Eq. 24 and the relative errors, and
 (for r / L = 1/4) the error against the exact Stokes value; both references come from
-falling_disk_reference.py.
+falling_disk_reference.py. With --within P, a last line says whether the extrapolated
+velocity is within P % of Eq. 24 (yes/no), and the exit status is 1 unless it is.
 """
 import argparse
 import csv
@@ -26,6 +27,8 @@ def main():
     p.add_argument("csv")
     reference.add_arguments(p)
     p.add_argument("--t0", type=float, default=0.05)
+    p.add_argument("--within", type=float, default=None,
+                   help="a percentage: say whether the extrapolation is within it of Eq. 24")
     a = p.parse_args()
 
     with open(a.csv) as f:
@@ -49,6 +52,10 @@ def main():
         exact = reference.exact_stokes(**reference.arguments_of(a))
         print(f"against the exact Stokes value {exact:.6g}: extrapolated {v_inf / exact - 1:+.4%}")
     print(f"Re = rho u d / mu = {a.rho * v_inf * 2 * a.r / a.mu:.4g}")
+    if a.within is not None:
+        inside = abs(v_inf / ref - 1) <= a.within / 100
+        print(f"within {a.within:g} % of Eq. 24: {'yes' if inside else 'no'}")
+        sys.exit(0 if inside else 1)
 
 
 if __name__ == "__main__":

@@ -112,10 +112,12 @@ namespace ifem
     out << "  node spacing: fluid " << std::setprecision(4) << h_f.first << " ... "
         << h_f.second << ", solid " << h_s.first << " ... " << h_s.second
         << "; fluid/solid = " << std::setprecision(3) << h_f.first / h_s.first
-        << " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n";
+        << (coupling.get_point_map() ?
+              " (the coupling points' density is below)\n" :
+              " (Remark iv: about 2; below 1 the fluid may leak through the solid)\n");
     if (near_boundary > 0)
-      out << "  " << near_boundary
-          << " solid points have fluid boundary nodes in their kernel's support: their "
+      out << "  " << near_boundary << (coupling.get_point_map() ? " coupling" : " solid")
+          << " points have fluid boundary nodes in their kernel's support: their "
              "velocity includes the boundary's prescribed one (near a moving wall the "
              "solid is dragged along, doc/stability.md)\n";
 
