@@ -146,10 +146,18 @@ namespace ifem
                 }
             }
         }
+    return over_all_ranks(flagged);
+  }
+
+
+
+  template <int dim>
+  typename SolidFollowingRefinement<dim>::Flagged
+  SolidFollowingRefinement<dim>::over_all_ranks(const Flagged &local) const
+  {
     const MPI_Comm comm = dof_handler.get_communicator();
-    flagged.refine      = Utilities::MPI::logical_or(flagged.refine, comm);
-    flagged.coarsen     = Utilities::MPI::logical_or(flagged.coarsen, comm);
-    return flagged;
+    return {Utilities::MPI::logical_or(local.refine, comm),
+            Utilities::MPI::logical_or(local.coarsen, comm)};
   }
 
 
@@ -200,10 +208,7 @@ namespace ifem
               flagged.coarsen = true;
             }
         }
-    const MPI_Comm comm = dof_handler.get_communicator();
-    flagged.refine      = Utilities::MPI::logical_or(flagged.refine, comm);
-    flagged.coarsen     = Utilities::MPI::logical_or(flagged.coarsen, comm);
-    return flagged;
+    return over_all_ranks(flagged);
   }
 
 

@@ -116,6 +116,10 @@ namespace ifem
     }
 
   private:
+    /** The flags of every rank's cells (logical or; collective). */
+    Flagged
+    over_all_ranks(const Flagged &local) const;
+
     const MeshAdaptationParameters &parameters;
     const DoFHandler<dim>          &dof_handler;
     const coupling::Kernel<dim>    &kernel;
