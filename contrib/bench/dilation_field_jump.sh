@@ -1,7 +1,7 @@
 #!/bin/bash
 # The RKPM dilation per cell against continuous (Coupling/Dilation field) on a falling disk
-# whose points cross a refinement level boundary: prm/falling_disk_stokes.prm (mu = 10, Eq.
-# 24 = 1.75234 cm/s) on a 20 x 50 mesh refined once more in the box |x - 1| < 0.5, y > 2.9,
+# whose points cross a refinement level boundary: prm/falling_disk_stokes_uniform.prm (mu =
+# 10, Eq. 24 = 1.75234 cm/s) on a 20 x 50 mesh refined once more in the box |x - 1| < 0.5, y > 2.9,
 # so that the disk (centre y = 3, radius 0.25) falls out of the fine patch during the run.
 # Per case: the centroid's final velocity and its error against Eq. 24 (the interface
 # error of this coarse mesh, not the point here), the largest centroid acceleration
@@ -20,7 +20,7 @@ for field in "per cell" continuous; do
   name=${field// /_}
   mkdir -p "$OUT/$name"
   cat > "$OUT/$name/scene.prm" <<PRM
-include $root/prm/falling_disk_stokes.prm
+include $root/prm/falling_disk_stokes_uniform.prm
 subsection Fluid grid
   set Arguments = 10, 25 : 0, 0 : 2, 5 : true
   set Initial global refinements = 1

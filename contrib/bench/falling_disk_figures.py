@@ -148,35 +148,49 @@ def velocity(out, mu, runs):
 
 
 def study(out, files):
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    styles = {"fe": ("s", "C1"), "peskin": ("^", "C2"), "rkpm": ("o", "C0"),
-              "richardson": ("*", "C3")}
+    """|error| against wall time, one point per row of the study tables: the marker is the
+    kernel, the colour the mesh and the coupling points (uniform or locally refined meshes,
+    the adapted meshes of Mesh adaptation with the nodes or Gauss points), a star the
+    Richardson extrapolations of two runs."""
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    markers = {"rkpm": "o", "fe": "s", "peskin": "^"}
+    colours = {"uniform or local, nodes": "C0", "adaptive, nodes": "C1",
+               "adaptive, Gauss points": "C2", "Richardson of two runs": "C3"}
     for path in files:
         for line in open(path).read().splitlines()[1:]:
             m = re.match(r"(.*?)\s+(\d+|-)\s+(\d+|-)\s+(\S+)\s+([-+\d.]+)%\s+([\d.]+)s", line)
             if not m:
                 continue
             label, wall, err = m.group(1).strip(), float(m.group(6)), abs(float(m.group(5)))
-            kernel = ("richardson" if "Richardson" in label else "fe" if " fe" in label
-                      else "peskin" if "peskin" in label else "rkpm")
-            marker, colour = styles[kernel]
-            ax.loglog(wall, err, marker, color=colour, ms=11 if kernel == "richardson" else 7)
-            ax.annotate(label, (wall, err), textcoords="offset points", xytext=(5, 3),
-                        fontsize=6.5)
-    for kernel, (marker, colour) in styles.items():
-        ax.plot([], [], marker, color=colour, label=kernel if kernel != "richardson" else
-                "Richardson, two FE runs")
-    ax.axhline(0.5, color="k", ls=":", label="goal: 0.5 %")
+            kernel = ("fe" if " fe" in label or "(FE)" in label else
+                      "peskin" if "peskin" in label else "rkpm")
+            if "Richardson" in label:
+                kind = "Richardson of two runs"
+            elif re.match(r"A\d", label):
+                kind = "adaptive, Gauss points" if "quad" in label else "adaptive, nodes"
+            else:
+                kind = "uniform or local, nodes"
+            ax.loglog(wall, err, "*" if kind.startswith("Richardson") else markers[kernel],
+                      color=colours[kind], ms=12 if kind.startswith("Richardson") else 6)
+            ax.annotate(label, (wall, err), textcoords="offset points", xytext=(4, 2),
+                        fontsize=5.5)
+    for kernel, marker in markers.items():
+        ax.plot([], [], marker, color="0.4", label=kernel)
+    for kind, colour in colours.items():
+        ax.plot([], [], "*" if kind.startswith("Richardson") else "o", color=colour,
+                label=kind)
+    ax.axhline(1.0, color="k", ls=":", label="goals: 1 % (one run), 0.2 % (Richardson)")
+    ax.axhline(0.2, color="k", ls=":")
     ax.axvline(60, color="k", ls="--", lw=0.8, label="goal: 60 s")
     ax.set_xlabel("wall time [s] (one core; Richardson: both runs side by side on 2 cores)")
     ax.set_ylabel("|terminal velocity error| vs Eq. 24 [%]")
-    ax.set_title("falling_disk_stokes: error against run time")
+    ax.set_title("Stokes falling disk: error against run time")
     ax.set_xlim(10, 1000)
-    ax.set_ylim(0.1, 40)
+    ax.set_ylim(0.03, 40)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=120)
 
 
 def main():

@@ -1,6 +1,6 @@
 #!/bin/bash
-# The Stokes falling disk (falling_disk_stokes.prm, Eq. 24: 1.75234 cm/s) to a fraction of a
-# percent in under a minute on 2 cores: two IFEM runs whose interface resolution differs by
+# The Stokes falling disk (falling_disk_stokes_uniform.prm, Eq. 24: 1.75234 cm/s) to a
+# fraction of a percent in under a minute on 2 cores: two IFEM runs whose interface resolution differs by
 # one level, run side by side on the two cores, to t = 0.09. Each run's terminal velocity is
 # extrapolated in time (Aitken, samples t = 0.03, 0.06, 0.09); then the two are
 # extrapolated in the mesh size (Richardson, first order, which the refinements of
@@ -44,11 +44,11 @@ esac
 eval "extra=(${SETS:-})"
 common+=("${extra[@]}")
 start=$(date +%s.%N)
-"$IFEM" "$root/prm/falling_disk_stokes.prm" "${common[@]}" "${level1[@]}" \
+"$IFEM" "$root/prm/falling_disk_stokes_uniform.prm" "${common[@]}" "${level1[@]}" \
   --set "Solid grid/Initial global refinements=4" \
   --set "Output/Directory=$OUT/level1" > "$OUT/level1.log" 2>&1 &
 first=$!
-"$IFEM" "$root/prm/falling_disk_stokes.prm" "${common[@]}" "${level2[@]}" \
+"$IFEM" "$root/prm/falling_disk_stokes_uniform.prm" "${common[@]}" "${level2[@]}" \
   --set "Solid grid/Initial global refinements=5" \
   --set "Output/Directory=$OUT/level2" > "$OUT/level2.log" 2>&1
 wait $first

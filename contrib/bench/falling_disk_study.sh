@@ -1,14 +1,14 @@
 #!/bin/bash
-# Error against run time for falling_disk_stokes.prm (mu = 10, Eq. 24 = 1.75234 cm/s; the
-# references: falling_disk_reference.py).
+# Error against run time for falling_disk_stokes_uniform.prm (mu = 10, Eq. 24 = 1.75234
+# cm/s; the references: falling_disk_reference.py).
 #
 # Usage: contrib/bench/falling_disk_study.sh [CASES_FILE]
 #
 # Each case is one line "label | --set ... --set ...": the overrides of the base scene.
 # Without a file, the cases below. For each case the script runs ifem (IFEM=build/ifem by
 # default), extrapolates the terminal velocity with falling_disk_terminal.py and prints
-# one table row: label, fluid DoFs, steps, terminal velocity, error against Eq. 24, wall
-# time. Two default cases are unstable by the start-up guard (doc/ifem.md: the FE kernel on
+# one table row: label, fluid DoFs (with Mesh adaptation: after the start's adaptation),
+# steps, terminal velocity, error against Eq. 24, wall time. Two default cases are unstable by the start-up guard (doc/ifem.md: the FE kernel on
 # L0, sign-flip eigenvalue 1.04, and with a Q2 disk, 1.02) and run with it overridden, as
 # measured. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study). T0
 # (default 0.05) is the first sample of the terminal-velocity extrapolation.
@@ -44,9 +44,11 @@ while IFS= read -r line; do
   overrides=${line#*|}
   dir="$OUT/case$n"
   start=$(date +%s.%N)
-  if eval "\"$IFEM\" \"$root/prm/falling_disk_stokes.prm\" $overrides --set \"Output/Directory=$dir\" --set Output/Interval=0" > "$dir.log" 2>&1; then
+  if eval "\"$IFEM\" \"$root/prm/falling_disk_stokes_uniform.prm\" $overrides --set \"Output/Directory=$dir\" --set Output/Interval=0" > "$dir.log" 2>&1; then
     wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
-    dofs=$(sed -n 's/^Fluid: [0-9]* cells, \([0-9]*\) DoFs.*/\1/p' "$dir.log")
+    # with Mesh adaptation, the DoFs after the start's adaptation
+    dofs=$(sed -n 's/.*at the start [0-9]* cells, \([0-9]*\) fluid DoFs.*/\1/p' "$dir.log")
+    [ -n "$dofs" ] || dofs=$(sed -n 's/^Fluid: [0-9]* cells, \([0-9]*\) DoFs.*/\1/p' "$dir.log")
     steps=$(($(wc -l < "$dir/solid_quantities.csv") - 2))
     res=$(python3 "$here/falling_disk_terminal.py" "$dir/solid_quantities.csv" --t0 "${T0:-0.05}")
     v=$(echo "$res" | sed -n 's/.*extrapolated \([0-9.e+-]*\);.*/\1/p')

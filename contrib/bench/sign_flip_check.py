@@ -94,7 +94,7 @@ def cases():
                     {"IFEM/Coupling scheme": "explicit", "Coupling/Dilation": dilation,
                      "Fluid/Time scheme": "backward euler",
                      "IFEM/Time step choice": "from bound"}, stable))
-    stokes = prm("falling_disk_stokes.prm")
+    stokes = prm("falling_disk_stokes_uniform.prm")
     for label, sets, stable in [
             ("Stokes disk L0 rkpm", {}, 1),
             # issue 5 ran it stably to t = 0.15; run to t = 0.5 its x velocity grows from

@@ -35,7 +35,7 @@ ifem_add_bench_test(NAME falling_disk_study
   COMMAND bash -c "printf '%s\\n' \"coarse rkpm | ${_coarse_disk} --set Time/End\\ time=0.012 --set Time/Time\\ step=2e-4\" > cases && T0=0.004 bash ${IFEM_BENCH}/falling_disk_study.sh cases"
   EXPECT "coarse rkpm +[0-9]+ +[0-9]+ +[0-9.]+ +[-+0-9.]+%")
 ifem_add_bench_test(NAME falling_disk_figures
-  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --no-timing ${_coarse_disk} --set 'Time/End time=0.004' --set 'Time/Time step=2e-4' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_figures.py velocity velocity.png 10 coarse=run/solid_quantities.csv && test -s velocity.png && echo figure written"
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes_uniform.prm --no-timing ${_coarse_disk} --set 'Time/End time=0.004' --set 'Time/Time step=2e-4' --set 'Output/Directory=run' --set 'Output/Interval=0' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_figures.py velocity velocity.png 10 coarse=run/solid_quantities.csv && test -s velocity.png && echo figure written"
   EXPECT "figure written")
 # the leaflet's scripts on a few semi-implicit steps; tip_difference.py compares the run
 # with itself (difference exactly 0)

@@ -101,11 +101,12 @@ ifem_add_unit_test(NAME coupling_points ABS 1e-12 REL 1e-6 DEBUG)
 ifem_add_unit_test(NAME coupling_points NPROC 2 ABS 1e-12 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_quadrature_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME falling_disk_quadrature_short NPROC 2 ABS 1e-10 REL 1e-6)
-# The Stokes disk in one run with quadrature coupling points (Coupling/Points = quadrature,
-# density 1) on a fluid mesh following it (1 level) and a coarse disk (80 cells: solid node
-# spacing about 3 fluid node spacings), to t = 0.09 at dt = 4e-4: its terminal velocity
-# (falling_disk_terminal.py) within 2 % of Eq. 24 (measured -1.75 %, about 25 s; with nodes
-# and the disk refined with the fluid, -9.5 %: doc/ifem.md, Coupling points)
-ifem_add_script_test(NAME falling_disk_quadrature_within LABEL coupled
-  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --set 'Time/Time step=4e-4' --set 'Time/End time=0.09' --set 'Mesh adaptation/Levels=1' --set 'Solid grid/Initial global refinements=2' --set 'Coupling/Points=quadrature' --set 'Coupling/Point density=1' --set Output/Directory=out --set Output/Interval=0 > run.log && ${_py} ${IFEM_BENCH}/falling_disk_terminal.py out/solid_quantities.csv --t0 0.03 --within 2"
-  EXPECT "within 2 % of Eq. 24: yes")
+# The shipped verification scene prm/falling_disk_stokes.prm as it is (RKPM, the fluid mesh
+# following the disk 2 levels finer, Gauss coupling points at density 1 on the disk's 320
+# cells, to t = 0.09 at dt = 4e-4): its terminal velocity (falling_disk_terminal.py, Aitken
+# on t = 0.03, 0.06, 0.09) within 1 % of Eq. 24, the issue's goal for one run (measured
+# -0.41 %, about 57 s; with nodes on the same mesh -4.7 %, on the uniform mesh -16.0 %:
+# doc/ifem.md)
+ifem_add_script_test(NAME falling_disk_stokes_within LABEL coupled
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --set Output/Directory=out --set Output/Interval=0 > run.log && ${_py} ${IFEM_BENCH}/falling_disk_terminal.py out/solid_quantities.csv --t0 0.03 --within 1"
+  EXPECT "within 1 % of Eq. 24: yes")
