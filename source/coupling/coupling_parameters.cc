@@ -44,12 +44,13 @@ namespace ifem
           prm,
           "Dilation field",
           dilation_field,
-          "RKPM: how the half-width a varies between fluid cells. per cell: a of the cell "
-          "holding the point, so that a point's support (and its weights) jump where it "
-          "crosses into a cell of another size; continuous: the Q1 interpolation of the means "
-          "of the cells' a at each mesh vertex (hanging vertices constrained), so that the "
-          "weights change continuously across refinement levels. Both reproduce linear "
-          "fields to round-off; on a uniform mesh they agree.");
+          "RKPM: how the half-width a varies between fluid cells. continuous: the Q1 "
+          "interpolation of the means of the cells' a at each mesh vertex (hanging vertices "
+          "constrained), so that the weights change continuously across refinement levels; "
+          "per cell: a of the cell holding the point, so that a point's support (and its "
+          "weights) jump where it crosses into a cell of another size (a spike in the "
+          "explicit coupling's inertia). Both reproduce linear fields to round-off; on a "
+          "uniform mesh they agree.");
         point_choices.add_parameter(
           prm,
           "Points",

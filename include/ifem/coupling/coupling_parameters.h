@@ -27,7 +27,7 @@ namespace ifem
       std::string kernel   = "rkpm";
       double      dilation = 2;
       /** RKPM: the dilation per cell or continuous across cells (FluidNodes). */
-      ReachField dilation_field = ReachField::per_cell;
+      ReachField dilation_field = ReachField::continuous;
 
       /** Where the coupling interpolates and spreads: the solid's nodes or Gauss points. */
       enum class Points
