@@ -8,10 +8,11 @@
 # Without a file, the cases below. For each case the script runs ifem (IFEM=build/ifem by
 # default), extrapolates the terminal velocity with falling_disk_terminal.py and prints
 # one table row: label, fluid DoFs (with Mesh adaptation: after the start's adaptation),
-# steps, terminal velocity, error against Eq. 24, wall time. Two default cases are unstable by the start-up guard (doc/ifem.md: the FE kernel on
-# L0, sign-flip eigenvalue 1.04, and with a Q2 disk, 1.02) and run with it overridden, as
-# measured. The rows go to stdout and to $OUT/study.txt (OUT=output/falling_disk_study). T0
-# (default 0.05) is the first sample of the terminal-velocity extrapolation.
+# steps, terminal velocity, error against Eq. 24, wall time. Two default cases are unstable
+# by the start-up guard (doc/ifem.md: the FE kernel on L0, sign-flip eigenvalue 1.04, and
+# with a Q2 disk, 1.02) and run with it overridden, as measured. The rows go to stdout and
+# to $OUT/study.txt (OUT=output/falling_disk_study). T0 (default 0.05) is the first sample
+# of the terminal-velocity extrapolation.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
