@@ -65,3 +65,9 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# The tutorial steps (examples/step-N), built against the library and run in ctest.
+option(IFEM_EXAMPLES "Build the tutorial steps in examples/ and run them in ctest" ON)
+if(IFEM_EXAMPLES)
+  add_subdirectory(examples)
+endif()

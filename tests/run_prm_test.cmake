@@ -1,7 +1,12 @@
-# Runs one test (see tests/CMakeLists.txt) and compares its output: `ifem --no-timing
-# name.prm` when PRM is given, otherwise the unit-test program IFEM alone.
+# Runs one test (see tests/CMakeLists.txt, examples/CMakeLists.txt) and compares its output:
+# `ifem --no-timing name.prm` when PRM is given, otherwise the program IFEM alone (a unit
+# test or a tutorial step, with the files INPUTS copied next to it).
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
+# files the program reads from its working directory (a tutorial step's .prm)
+foreach(_input ${INPUTS})
+  file(COPY ${_input} DESTINATION ${WORKDIR})
+endforeach()
 if(PRM)
   get_filename_component(_prm_name ${PRM} NAME)
   # run on a copy, so that messages name the file without a machine-dependent path;

@@ -1,0 +1,34 @@
+# The tutorial steps: examples/step-N/step-N.cc, each a program against the library (not
+# the `ifem` scene runner), with its parameter file step-N.prm and its documentation in
+# step-N/doc/ (intro.dox, results.dox). Each runs in ctest (label `tutorial`) in a fresh
+# directory holding its .prm, and what it prints is compared with step-N.output by numdiff
+# with the tolerances registered below (tests/run_prm_test.cmake).
+#
+#   ifem_add_tutorial_step(NAME step-N ABS a REL r)
+
+function(ifem_add_tutorial_step)
+  cmake_parse_arguments(T "" "NAME;ABS;REL" "" ${ARGN})
+  set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME})
+  add_executable(${T_NAME} ${_dir}/${T_NAME}.cc)
+  target_link_libraries(${T_NAME} ifem_lib)
+  deal_ii_setup_target(${T_NAME})
+  add_test(NAME tutorial_${T_NAME}
+    COMMAND ${CMAKE_COMMAND}
+      -DIFEM=$<TARGET_FILE:${T_NAME}>
+      -DINPUTS=${_dir}/${T_NAME}.prm
+      -DEXPECTED=${_dir}/${T_NAME}.output
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/tutorial_${T_NAME}
+      -DNPROC=0
+      -DEXIT=0
+      -DABS=${T_ABS}
+      -DREL=${T_REL}
+      -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+      -P ${CMAKE_SOURCE_DIR}/tests/run_prm_test.cmake)
+  set_tests_properties(tutorial_${T_NAME} PROPERTIES LABELS tutorial TIMEOUT 300)
+endfunction()
+
+# step-1: the Taylor-Hood fluid alone on DFG 2D-1, drag, lift and pressure difference on
+# three meshes against the reference values. The printed errors are against John &
+# Matthies' values; the expected output's numbers are this program's (a regression, to
+# 1e-6 relative: the direct solver's round-off is 1e-12).
+ifem_add_tutorial_step(NAME step-1 ABS 1e-9 REL 1e-6)
