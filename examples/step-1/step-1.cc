@@ -54,9 +54,9 @@ namespace Step1
   // @sect3{The parameters}
   //
   // Every number of the problem comes from the parameter file, declared by the library's
-  // own parameter structures, each in its subsection (the same ones the `ifem` scene runner
-  // reads, so step-1.prm is also a valid scene for it). The only entry of this program's
-  // own is the list of refinement levels of the convergence study.
+  // own parameter structures, each in its subsection (the same ones, with the same entries,
+  // as in the `ifem` scene runner's files: compare prm/dfg_2d1.prm). The only entry of this
+  // program's own is the list of refinement levels of the convergence study.
   struct Parameters
   {
     Parameters()
