@@ -30,6 +30,14 @@ file(GLOB_RECURSE IFEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/coupling/*.cc
   ${CMAKE_SOURCE_DIR}/source/ifem/*.cc)
 
+# MUMPS, called directly by lac::MumpsFactorisation (several right-hand sides per solve,
+# entries of the inverse); Debian's libmumps-dev, which Trilinos's Amesos uses as well.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h)
+find_library(MUMPS_LIBRARY dmumps)
+if(NOT MUMPS_INCLUDE_DIR OR NOT MUMPS_LIBRARY)
+  message(FATAL_ERROR "ifem needs MUMPS (dmumps_c.h and libdmumps; Debian: libmumps-dev)")
+endif()
+
 # The application (source/app/): the command line, the scene file, the scenes.
 file(GLOB IFEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/app/*.cc)
 
@@ -38,6 +46,8 @@ file(GLOB IFEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/app/*.cc
 add_library(ifem_lib SHARED ${IFEM_SOURCES})
 set_target_properties(ifem_lib PROPERTIES OUTPUT_NAME ifem)
 target_include_directories(ifem_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(ifem_lib PRIVATE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(ifem_lib ${MUMPS_LIBRARY})
 deal_ii_setup_target(ifem_lib)
 
 # The application: `ifem scene.prm`.
@@ -57,6 +67,8 @@ if(IFEM_DEBUG_TESTS)
   add_library(ifem_lib_debug SHARED ${IFEM_SOURCES})
   set_target_properties(ifem_lib_debug PROPERTIES OUTPUT_NAME ifem.g)
   target_include_directories(ifem_lib_debug PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_include_directories(ifem_lib_debug PRIVATE ${MUMPS_INCLUDE_DIR})
+  target_link_libraries(ifem_lib_debug ${MUMPS_LIBRARY})
   deal_ii_setup_target(ifem_lib_debug DEBUG)
   add_executable(ifem_debug ${IFEM_APP_SOURCES})
   target_link_libraries(ifem_debug ifem_lib_debug)

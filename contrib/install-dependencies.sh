@@ -20,6 +20,7 @@ packages=(
   # of the semi-implicit coupling run several times faster; serial, so that it does not
   # start threads under MPI
   libopenblas0-serial
+  libmumps-dev     # MUMPS, called directly by the capacitance solver (libdeal.ii-dev brings it too)
 )
 if [ "${1:-}" = "--bench" ]; then
   packages+=(python3-matplotlib)

@@ -16,7 +16,7 @@
 # given) and compares what it prints with name.output (or name.mpirun=n.output) in the same
 # way (with DEBUG also against the debug library, as name.debug).
 
-# The tests live in one folder per module (fluid, solid, coupling, ifem, stability, input,
+# The tests live in one folder per module (lac, fluid, solid, coupling, ifem, stability, input,
 # failure, bench); each registers its own in its CMakeLists.txt with the functions below, its
 # files (.prm, .cc, .output, scripts, meshes) next to it.
 
@@ -173,6 +173,6 @@ endfunction()
 set(_py ${SYSTEM_PYTHON3})
 set(_ifem $<TARGET_FILE:ifem>)
 
-foreach(_folder fluid input solid coupling ifem stability bench failure)
+foreach(_folder lac fluid input solid coupling ifem stability bench failure)
   add_subdirectory(${_folder})
 endforeach()

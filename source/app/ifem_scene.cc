@@ -696,8 +696,12 @@ namespace ifem
                 << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size
-                << "), " << stats.capacitance_columns << " columns of J^-1" << std::defaultfloat
-                << "\n";
+                << "), " << stats.capacitance_columns
+                << " band DoFs with J^-1 computed on them (held now "
+                << stats.capacitance_band << ", the band cut down "
+                << stats.capacitance_compactions << " times); capacitance solver memory "
+                << std::setprecision(1) << stats.capacitance_memory << " MB (peak "
+                << stats.capacitance_peak_memory << " MB)" << std::defaultfloat << "\n";
         }
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()

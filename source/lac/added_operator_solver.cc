@@ -46,7 +46,7 @@ namespace ifem
       if (settings.capacitance && op->n_factor_rows() > 0)
         {
           if (!capacitance)
-            capacitance = std::make_unique<CapacitanceSolver>(constraints, package, timer);
+            capacitance = std::make_unique<CapacitanceSolver>(constraints, timer);
         }
       else
         capacitance.reset();
@@ -91,13 +91,18 @@ namespace ifem
         {
           if (!capacitance->is_factorised())
             capacitance->factorise(J);
-          const unsigned int n_columns = capacitance->n_columns();
+          const std::size_t n_columns = capacitance->n_columns();
           capacitance->solve(*op, x, b, settings.capacitance_space);
           ++statistics_.capacitance_solves;
           if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
             ++statistics_.capacitance_band_solves;
           statistics_.capacitance_size = capacitance->last_system_size();
           statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
+          statistics_.capacitance_band        = capacitance->band_size();
+          statistics_.capacitance_compactions = capacitance->n_band_compactions();
+          statistics_.capacitance_memory      = capacitance->memory_mb();
+          statistics_.capacitance_peak_memory =
+            std::max(statistics_.capacitance_peak_memory, statistics_.capacitance_memory);
           last_linear_iterations = 0;
         }
       else

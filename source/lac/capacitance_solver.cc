@@ -1,7 +1,5 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 
-#include <Amesos.h>
-
 #include <ifem/base/input_error.h>
 #include <ifem/lac/capacitance_solver.h>
 
@@ -10,10 +8,8 @@ namespace ifem
   namespace lac
   {
     CapacitanceSolver::CapacitanceSolver(const AffineConstraints<double> &constraints,
-                                         const std::string               &package,
                                          TimerOutput                     &timer)
-      : package(package)
-      , constraints(constraints)
+      : constraints(constraints)
       , timer(timer)
     {
     }
@@ -32,29 +28,7 @@ namespace ifem
     {
       clear();
       TimerOutput::Scope scope(timer, "fluid: factorise (direct)");
-      map     = std::make_unique<Epetra_Map>(J.trilinos_matrix().RowMap());
-      problem = std::make_unique<Epetra_LinearProblem>();
-      problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&J.trilinos_matrix()));
-      Amesos factory;
-      AssertThrow(factory.Query(package.c_str()),
-                  ExcMessage("the direct solver package " + package + " is not available"));
-      solver.reset(factory.Create(package.c_str(), *problem));
-      if (solver->SymbolicFactorization() != 0 || solver->NumericFactorization() != 0)
-        throw RunAborted("fluid: the " + package +
-                         " factorisation of the fluid's matrix (for the capacitance solve) "
-                         "failed");
-    }
-
-
-
-    void
-    CapacitanceSolver::back_substitute(Epetra_MultiVector &x, const Epetra_MultiVector &b)
-    {
-      problem->SetLHS(&x);
-      problem->SetRHS(const_cast<Epetra_MultiVector *>(&b));
-      if (solver->Solve() != 0)
-        throw RunAborted("fluid: a back-substitution with the " + package +
-                         " factorisation failed (capacitance solve)");
+      factorisation.factorise(J, "the fluid's matrix (for the capacitance solve)");
     }
 
 
@@ -62,13 +36,77 @@ namespace ifem
     void
     CapacitanceSolver::clear()
     {
-      solver.reset(); // before the problem it refers to
-      problem.reset();
-      map.reset();
+      factorisation.clear();
       column_of_dof.clear();
       column_dofs.clear();
-      columns.clear();
-      G.reinit(0, 0);
+      G.clear();
+      G.shrink_to_fit();
+      capacity = 0;
+    }
+
+
+
+    double
+    CapacitanceSolver::memory_mb() const
+    {
+      const double dense = G.capacity() + TT.m() * TT.n() + S.m() * S.n() +
+                           W.m() * W.n() + capacitance.m() * capacitance.n() +
+                           G_active.m() * G_active.n();
+      return factorisation.memory_mb() + 8 * dense / 1e6;
+    }
+
+
+
+    void
+    CapacitanceSolver::extend_band(const unsigned int first)
+    {
+      const unsigned int n_all = column_dofs.size();
+      if (n_all > capacity)
+        {
+          // a quarter more storage (the square grows fast), and copy what is known
+          const unsigned int new_capacity = std::max(n_all, capacity + capacity / 4 + 64);
+          if (factorisation.is_host()) // G lives there
+            {
+              std::vector<double> grown(std::size_t(new_capacity) * new_capacity, 0.);
+              for (unsigned int c = 0; c < first; ++c)
+                std::copy(G.begin() + std::size_t(c) * capacity,
+                          G.begin() + std::size_t(c) * capacity + first,
+                          grown.begin() + std::size_t(c) * new_capacity);
+              G.swap(grown);
+            }
+          capacity = new_capacity;
+        }
+      // the new columns on every band row, and the new rows on the old columns (for a
+      // symmetric J those are the new columns' old rows)
+      const bool                                        symmetric = factorisation.is_symmetric();
+      std::vector<types::global_dof_index>              columns;
+      std::vector<std::vector<types::global_dof_index>> rows;
+      if (factorisation.is_host())
+        {
+          for (unsigned int c = first; c < n_all; ++c)
+            {
+              columns.push_back(column_dofs[c]);
+              rows.push_back(column_dofs);
+            }
+          const std::vector<types::global_dof_index> new_dofs(column_dofs.begin() + first,
+                                                              column_dofs.end());
+          for (unsigned int c = 0; c < first && !symmetric; ++c)
+            {
+              columns.push_back(column_dofs[c]);
+              rows.push_back(new_dofs);
+            }
+        }
+      std::vector<std::vector<double>> entries;
+      factorisation.inverse_entries(columns, rows, entries);
+      if (factorisation.is_host())
+        {
+          for (unsigned int c = first; c < n_all; ++c)
+            for (unsigned int a = 0; a < n_all; ++a)
+              g(a, c) = entries[c - first][a];
+          for (unsigned int c = 0; c < first; ++c)
+            for (unsigned int a = first; a < n_all; ++a)
+              g(a, c) = symmetric ? g(c, a) : entries[n_all - first + c][a - first];
+        }
     }
 
 
@@ -103,6 +141,48 @@ namespace ifem
             dof_rows[i].assign(row.begin(), row.end());
           }
       }
+      // The band keeps the DoFs of where the solid has been: once they are more than half
+      // of it, G is cut down to the DoFs reached now (its memory stays bounded by the
+      // solid's footprint however far the solid travels)
+      {
+        std::vector<char> reached(column_dofs.size(), 0);
+        unsigned int      n_reached = 0;
+        for (const auto &row : dof_rows)
+          for (const auto &[dof, w] : row)
+            if (const auto it = column_of_dof.find(dof); it != column_of_dof.end())
+              if (!reached[it->second])
+                {
+                  reached[it->second] = 1;
+                  ++n_reached;
+                }
+        if (column_dofs.size() > 2 * n_reached + 64)
+          {
+            std::vector<unsigned int> kept;
+            for (unsigned int c = 0; c < column_dofs.size(); ++c)
+              if (reached[c])
+                kept.push_back(c);
+            const unsigned int  new_capacity = kept.size() + kept.size() / 4 + 64;
+            std::vector<double> compact;
+            if (factorisation.is_host())
+              {
+                compact.assign(std::size_t(new_capacity) * new_capacity, 0.);
+                for (unsigned int b = 0; b < kept.size(); ++b)
+                  for (unsigned int a = 0; a < kept.size(); ++a)
+                    compact[std::size_t(b) * new_capacity + a] = g(kept[a], kept[b]);
+              }
+            G.swap(compact);
+            capacity = new_capacity;
+            std::vector<types::global_dof_index> dofs;
+            column_of_dof.clear();
+            for (const unsigned int c : kept)
+              {
+                column_of_dof.emplace(column_dofs[c], dofs.size());
+                dofs.push_back(column_dofs[c]);
+              }
+            column_dofs.swap(dofs);
+            ++n_compactions;
+          }
+      }
       {
         std::vector<types::global_dof_index> missing;
         for (const auto &row : dof_rows)
@@ -114,30 +194,11 @@ namespace ifem
               }
         if (!missing.empty())
           {
-            TimerOutput::Scope scope(timer, "fluid: capacitance columns J^-1 e_b");
-            // in blocks of right-hand sides (one back-substitution each, BLAS 3)
-            constexpr unsigned int block = 128;
-            for (unsigned int first = 0; first < missing.size(); first += block)
-              {
-                const unsigned int m = std::min<unsigned int>(block, missing.size() - first);
-                Epetra_MultiVector e(*map, m), z(*map, m);
-                for (unsigned int j = 0; j < m; ++j)
-                  e.ReplaceGlobalValue(static_cast<int>(missing[first + j]), j, 1.0);
-                back_substitute(z, e);
-                for (unsigned int j = 0; j < m; ++j)
-                  {
-                    Vector<double> column(z.GlobalLength());
-                    for (int i = 0; i < z.MyLength(); ++i)
-                      column[map->GID(i)] = z[j][i];
-                    columns.push_back(std::move(column));
-                    column_dofs.push_back(missing[first + j]);
-                  }
-              }
-            // G(a, c) = (J^{-1})_{dof a, dof c}: column c of G is column c on the band
-            G.reinit(columns.size(), columns.size());
-            for (unsigned int c = 0; c < columns.size(); ++c)
-              for (unsigned int a = 0; a < columns.size(); ++a)
-                G(a, c) = columns[c][column_dofs[a]];
+            TimerOutput::Scope scope(timer, "fluid: capacitance, J^-1 on new band DoFs");
+            const unsigned int first = column_dofs.size();
+            column_dofs.insert(column_dofs.end(), missing.begin(), missing.end());
+            extend_band(first);
+            n_computed += missing.size();
           }
       }
 
@@ -149,7 +210,7 @@ namespace ifem
       std::vector<unsigned int> active_columns;
       std::size_t               n_entries = 0;
       {
-        std::vector<unsigned int> active_of(columns.size(), numbers::invalid_unsigned_int);
+        std::vector<unsigned int> active_of(column_dofs.size(), numbers::invalid_unsigned_int);
         for (unsigned int i = 0; i < dof_rows.size(); ++i)
           {
             rows[i].clear();
@@ -168,10 +229,13 @@ namespace ifem
           }
       }
       const unsigned int n_active = active_columns.size();
-      G_active.reinit(n_active, n_active);
-      for (unsigned int b = 0; b < n_active; ++b)
-        for (unsigned int a = 0; a < n_active; ++a)
-          G_active(a, b) = G(active_columns[a], active_columns[b]);
+      if (factorisation.is_host()) // G is there
+        {
+          G_active.reinit(n_active, n_active);
+          for (unsigned int b = 0; b < n_active; ++b)
+            for (unsigned int a = 0; a < n_active; ++a)
+              G_active(a, b) = g(active_columns[a], active_columns[b]);
+        }
       // Estimated work of the two forms (k: entries per row of P, c: of C): the point
       // space's loops for P G^T, S and S C and its LU, against the band's W, its GEMM W G
       // and its LU; the band's BLAS-3 work counted at a third (measured on the leaflets:
@@ -188,17 +252,22 @@ namespace ifem
                                               CapacitanceSpace::solid_points;
       last_size = last_space == CapacitanceSpace::fluid_band ? n_active : rows.size();
 
-      // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system
-      back_substitute(x.trilinos_vector(), r.trilinos_vector());
-      VectorType b(r), z(r);
-      b = 0;
-      if (last_space == CapacitanceSpace::solid_points)
-        solve_in_point_space(*C, x, b);
-      else
-        solve_in_band_space(*C, x, b);
-      b.compress(VectorOperation::add);
-      back_substitute(z.trilinos_vector(), b.trilinos_vector());
-      x -= z;
+      // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system (on the host)
+      std::vector<double> z, b;
+      factorisation.gather(r, z);
+      factorisation.solve_on_host(z, 1, false);
+      if (factorisation.is_host())
+        {
+          b.assign(z.size(), 0.);
+          if (last_space == CapacitanceSpace::solid_points)
+            solve_in_point_space(*C, z, b);
+          else
+            solve_in_band_space(*C, z, b);
+        }
+      factorisation.solve_on_host(b, 1, false);
+      for (std::size_t i = 0; i < z.size(); ++i)
+        z[i] -= b[i];
+      factorisation.scatter(z, x);
     }
 
 
@@ -224,8 +293,8 @@ namespace ifem
 
     void
     CapacitanceSolver::solve_in_point_space(const SparseMatrix<double> &C,
-                                            const VectorType           &z,
-                                            VectorType                 &b)
+                                            const std::vector<double>  &z,
+                                            std::vector<double>        &b)
     {
       const unsigned int n  = rows.size();
       const unsigned int nb = active_dofs.size();
@@ -240,42 +309,51 @@ namespace ifem
             for (unsigned int a = 0; a < nb; ++a)
               t[a] += w * g[a];
           }
-      // S = P G P^T: S(i, k) = sum over row i of P of w TT(k, c)
+      // S = P G P^T (column-major): S(i, k) = sum over row i of P of w TT(k, c)
       S.reinit(n, n);
       for (unsigned int k = 0; k < n; ++k)
         {
           const double *tt_k = &TT(k, 0);
+          double       *s_k  = &S(0, k);
           for (unsigned int i = 0; i < n; ++i)
             {
               double s = 0;
               for (const auto &[c, w] : rows[i])
                 s += w * tt_k[c];
-              S(i, k) = s;
+              s_k[i] = s;
             }
         }
-      // M = I + S C, row by row (C's rows copied to flat arrays once)
-      std::vector<unsigned int> c_offsets(n + 1, 0), c_columns;
-      std::vector<double>       c_values;
-      c_columns.reserve(C.n_nonzero_elements());
-      c_values.reserve(C.n_nonzero_elements());
+      // M = I + S C by columns, M(:, j) = e_j + sum over C(k, j) of C(k, j) S(:, k)
+      // (C's columns copied to flat arrays once)
+      std::vector<unsigned int> c_offsets(n + 1, 0), c_rows(C.n_nonzero_elements());
+      std::vector<double>       c_values(C.n_nonzero_elements());
       for (unsigned int k = 0; k < n; ++k)
-        {
+        for (auto it = C.begin(k); it != C.end(k); ++it)
+          ++c_offsets[it->column() + 1];
+      for (unsigned int j = 0; j < n; ++j)
+        c_offsets[j + 1] += c_offsets[j];
+      {
+        std::vector<unsigned int> next(c_offsets.begin(), c_offsets.end() - 1);
+        for (unsigned int k = 0; k < n; ++k)
           for (auto it = C.begin(k); it != C.end(k); ++it)
             {
-              c_columns.push_back(it->column());
-              c_values.push_back(it->value());
+              const unsigned int e = next[it->column()]++;
+              c_rows[e]            = k;
+              c_values[e]          = it->value();
             }
-          c_offsets[k + 1] = c_columns.size();
-        }
+      }
       capacitance.reinit(n, n);
-      for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
         {
-          const double *s_i = &S(i, 0);
-          capacitance(i, i) += 1;
-          for (unsigned int k = 0; k < n; ++k)
-            if (const double s = s_i[k]; s != 0)
-              for (unsigned int e = c_offsets[k]; e < c_offsets[k + 1]; ++e)
-                capacitance(i, c_columns[e]) += s * c_values[e];
+          double *m_j = &capacitance(0, j);
+          m_j[j] += 1;
+          for (unsigned int e = c_offsets[j]; e < c_offsets[j + 1]; ++e)
+            {
+              const double *s_k = &S(0, c_rows[e]);
+              const double  v   = c_values[e];
+              for (unsigned int i = 0; i < n; ++i)
+                m_j[i] += v * s_k[i];
+            }
         }
       factorise_capacitance("solid points'");
 
@@ -296,8 +374,8 @@ namespace ifem
 
     void
     CapacitanceSolver::solve_in_band_space(const SparseMatrix<double> &C,
-                                           const VectorType           &z,
-                                           VectorType                 &b)
+                                           const std::vector<double>  &z,
+                                           std::vector<double>        &b)
     {
       const unsigned int n  = rows.size();
       const unsigned int nb = active_dofs.size();

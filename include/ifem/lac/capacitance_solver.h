@@ -10,11 +10,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <ifem/lac/added_operator.h>
+#include <ifem/lac/mumps_factorisation.h>
 
-#include <Amesos_BaseSolver.h>
-#include <Epetra_LinearProblem.h>
-#include <Epetra_Map.h>
-#include <Epetra_MultiVector.h>
 
 #include <memory>
 #include <string>
@@ -33,13 +30,17 @@ namespace ifem
      *   z = J^{-1} r,  (I + S C) y = P z with S = P J^{-1} P^T,  x = z - J^{-1} P^T C y.
      *
      * S changes with P (the solid moves), but it needs J^{-1} only on the fluid DoFs that
-     * P touches, the band B: the columns J^{-1} e_b, b in B, are computed once (one
-     * back-substitution each; new ones as the band grows) and kept while J stays the same.
-     * A step then costs two back-substitutions, the products S = P_B G P_B^T and S C
-     * (G = J^{-1} on the band), and the LU factorisation of the dense I + S C (size: rows
-     * of P); new columns are computed together, as one multi-vector back-substitution.
-     * Nothing is iterated, so the cost does not grow with the solid's stiffness or motion,
-     * unlike a factorisation of J + L reused as a preconditioner.
+     * P touches, the band B: G = J^{-1} restricted to B x B is kept while J stays the same,
+     * and when the band grows by new DoFs N only the new entries G(B, N) and G(N, B) are
+     * computed, as selected entries of the inverse by MUMPS (MumpsFactorisation, which
+     * prunes its elimination tree to them: much cheaper than a back-substitution per new
+     * DoF). Nothing of the size of the fluid is stored per band DoF: the solver's memory is
+     * the factorisation plus |B|^2 numbers, and B is cut down to the DoFs the points reach
+     * whenever those left behind are the larger part of it (a falling solid's band does not
+     * grow with the steps). A step then costs two back-substitutions, the
+     * products S = P_B G P_B^T and S C, and the LU factorisation of the dense I + S C
+     * (size: rows of P). Nothing is iterated, so the cost does not grow with the solid's
+     * stiffness, unlike a factorisation of J + L reused as a preconditioner.
      *
      * The same identity can be written in the space of the band instead, with L = E W E^T
      * (E the band's unit columns, W = P_B^T C P_B):
@@ -47,14 +48,16 @@ namespace ifem
      *   (I + W G) u = W z_B,  x = z - J^{-1} E u,
      *
      * a dense system of size |B|, which depends on the region the solid covers but not on
-     * its refinement or degree. Both forms use only the columns the points reach in this
+     * its refinement or degree. Both forms use only the DoFs the points reach in this
      * solve (the band computed so far also holds those of where the solid has been). solve()
      * takes the smaller of the two by an estimate of their flops (CapacitanceSpace::automatic),
      * or the one it is told.
      *
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
      * weight goes to its masters, Dirichlet DoFs drop out), so that x is the solution of
-     * the condensed system. One MPI rank (the columns are full vectors).
+     * the condensed system. The dense work is done on MPI rank 0, where the right-hand
+     * sides are gathered for MUMPS; J's factorisation is distributed over the ranks.
+     * Every rank must be able to give every row of P (see AddedOperator::factor_row()).
      */
     class CapacitanceSolver
     {
@@ -62,12 +65,10 @@ namespace ifem
       using VectorType = TrilinosWrappers::MPI::Vector;
 
       /**
-       * @p constraints: the fluid's homogeneous constraints; @p package the Amesos direct
-       * solver. The objects must outlive this one.
+       * @p constraints: the fluid's homogeneous constraints. The objects must outlive this
+       * one.
        */
-      CapacitanceSolver(const AffineConstraints<double> &constraints,
-                        const std::string               &package,
-                        TimerOutput                     &timer);
+      CapacitanceSolver(const AffineConstraints<double> &constraints, TimerOutput &timer);
       ~CapacitanceSolver();
 
       /**
@@ -82,7 +83,7 @@ namespace ifem
       bool
       is_factorised() const
       {
-        return solver != nullptr;
+        return factorisation.is_factorised();
       }
 
       /** Forgets the factorisation and the columns of J^{-1} (J has changed). */
@@ -113,52 +114,82 @@ namespace ifem
         return last_size;
       }
 
-      /** The number of columns of J^{-1} computed since the last clear(). */
+      /** The band's size: the DoFs whose rows and columns of G = J^{-1} are held. */
       unsigned int
-      n_columns() const
+      band_size() const
       {
-        return columns.size();
+        return column_dofs.size();
       }
 
+      /** The band DoFs whose rows and columns of G were computed, since made. */
+      std::size_t
+      n_columns() const
+      {
+        return n_computed;
+      }
+
+      /** How often the band was cut down to the DoFs the points reached (since made). */
+      unsigned int
+      n_band_compactions() const
+      {
+        return n_compactions;
+      }
+
+      /** Memory in MB: J's factorisation (all ranks) and G with its work matrices. */
+      double
+      memory_mb() const;
+
     private:
-      /** b += P^T C y with (I + S C) y = P z (S = P G P^T; C the middle matrix). */
+      /** b += P^T C y with (I + S C) y = P z (S = P G P^T; C the middle matrix); z and b
+       * full vectors on the host. */
       void
-      solve_in_point_space(const SparseMatrix<double> &C, const VectorType &z, VectorType &b);
+      solve_in_point_space(const SparseMatrix<double> &C,
+                           const std::vector<double>  &z,
+                           std::vector<double>        &b);
 
       /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band). */
       void
-      solve_in_band_space(const SparseMatrix<double> &C, const VectorType &z, VectorType &b);
+      solve_in_band_space(const SparseMatrix<double> &C,
+                          const std::vector<double>  &z,
+                          std::vector<double>        &b);
+
+      /** Computes G's entries for the band DoFs from @p first on (rows and columns). */
+      void
+      extend_band(const unsigned int first);
+
+      /** G(a, c) in the growing storage. */
+      double &
+      g(const unsigned int a, const unsigned int c)
+      {
+        return G[std::size_t(c) * capacity + a];
+      }
 
       /** LU of the capacitance matrix; RunAborted if it is singular. */
       void
       factorise_capacitance(const char *space);
 
-      /** x = J^{-1} b (@p x and @p b: multi-vectors on J's row map). */
-      void
-      back_substitute(Epetra_MultiVector &x, const Epetra_MultiVector &b);
-
-      std::string                           package;
-      std::unique_ptr<Epetra_LinearProblem> problem;
-      std::unique_ptr<Amesos_BaseSolver>    solver;
-      std::unique_ptr<Epetra_Map>           map;
-      const AffineConstraints<double>      &constraints;
-      TimerOutput                          &timer;
+      MumpsFactorisation               factorisation; ///< of J
+      const AffineConstraints<double> &constraints;
+      TimerOutput                     &timer;
 
       std::unordered_map<types::global_dof_index, unsigned int> column_of_dof;
-      std::vector<types::global_dof_index>                      column_dofs;
-      std::vector<Vector<double>>                               columns; ///< J^{-1} e_b
-      /** G(a, c) = (J^{-1})_{dof a, dof c} on the columns' DoFs (column-major storage). */
-      LAPACKFullMatrix<double> G;
+      std::vector<types::global_dof_index>                      column_dofs; ///< the band
+      /** G(a, c) = (J^{-1})_{dof a, dof c} on the band, column-major with leading
+       * dimension @p capacity (doubled when the band outgrows it), on the host. */
+      std::vector<double> G;
+      unsigned int        capacity      = 0;
+      unsigned int        n_compactions = 0; ///< band cut down to what the points reach
+      std::size_t         n_computed    = 0; ///< band DoFs whose entries were computed
       /** G on the columns the points reach in this solve, and their DoFs. */
       LAPACKFullMatrix<double>             G_active;
       std::vector<types::global_dof_index> active_dofs;
 
       CapacitanceSpace last_space = CapacitanceSpace::solid_points;
       unsigned int     last_size  = 0;
-      // work matrices, kept between steps: P G^T and S (point space), W (band space), the
-      // capacitance matrix and its LU factors
-      FullMatrix<double>       TT, S;
-      LAPACKFullMatrix<double> W, capacitance;
+      // work matrices, kept between steps: P G^T and S (point space, S by columns), W
+      // (band space), the capacitance matrix and its LU factors
+      FullMatrix<double>       TT;
+      LAPACKFullMatrix<double> S, W, capacitance;
 
       /** P, by active column. */
       std::vector<std::vector<std::pair<unsigned int, double>>> rows;

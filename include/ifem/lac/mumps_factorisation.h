@@ -1,0 +1,166 @@
+#pragma once
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/types.h>
+
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class Epetra_Map;
+class Epetra_Import;
+
+namespace ifem
+{
+  using namespace dealii;
+
+  namespace lac
+  {
+    /**
+     * A sparse LU factorisation of a square Trilinos matrix by MUMPS, called directly
+     * (libdmumps), for what Amesos_Mumps does not offer: several right-hand sides in one
+     * solve (MUMPS's BLAS-3 solve phase; Amesos loops over them), solves with the
+     * transposed matrix, and selected entries of the inverse (MUMPS's ICNTL(30), which
+     * prunes the elimination tree to the requested rows and columns: a block of J^{-1} on a
+     * few thousand DoFs costs a fraction of as many back-substitutions).
+     *
+     * A matrix that is symmetric to round-off is factorised as L D L^T (MUMPS's general
+     * symmetric mode, with 2 x 2 pivots for the saddle point's indefiniteness): half the
+     * factors, and half the memory traffic of a back-substitution.
+     *
+     * The matrix is handed to MUMPS distributed as its rows are (each rank its own), the
+     * right-hand sides and solutions are centralised on rank 0 (the host), where the
+     * callers of solve_on_host() and inverse_entries() keep their dense data; solve() takes
+     * and returns distributed vectors. Every call is collective over the matrix's
+     * communicator. Failures (a singular matrix, memory) throw RunAborted with MUMPS's
+     * error code.
+     */
+    class MumpsFactorisation
+    {
+    public:
+      using VectorType = TrilinosWrappers::MPI::Vector;
+
+      MumpsFactorisation();
+      ~MumpsFactorisation();
+      MumpsFactorisation(const MumpsFactorisation &) = delete;
+      MumpsFactorisation &
+      operator=(const MumpsFactorisation &) = delete;
+
+      /**
+       * Analyses and factorises @p A (any earlier factorisation is released). @p what
+       * names the matrix in error messages.
+       */
+      void
+      factorise(const TrilinosWrappers::SparseMatrix &A, const std::string &what);
+
+      /** Releases the factorisation. */
+      void
+      clear();
+
+      bool
+      is_factorised() const
+      {
+        return instance != nullptr;
+      }
+
+      /** The matrix's size (0 before factorise()). */
+      types::global_dof_index
+      size() const
+      {
+        return n;
+      }
+
+      /**
+       * True if the matrix is symmetric to round-off (tested at factorise(): then it is
+       * factorised as L D L^T, and A^{-1} is symmetric as well).
+       */
+      bool
+      is_symmetric() const
+      {
+        return symmetric;
+      }
+
+      /** True on the rank that holds the centralised right-hand sides (rank 0). */
+      bool
+      is_host() const
+      {
+        return host;
+      }
+
+      /** x = A^{-1} b (or A^{-T} b), distributed owned vectors on A's row distribution. */
+      void
+      solve(VectorType &x, const VectorType &b, const bool transpose = false);
+
+      /**
+       * Solves in place for @p n_rhs right-hand sides stored column by column in @p rhs
+       * (size() * n_rhs values on the host; ignored elsewhere), all in one MUMPS solve.
+       */
+      void
+      solve_on_host(std::vector<double> &rhs, const unsigned int n_rhs, const bool transpose);
+
+      /** Gathers a distributed vector onto the host (size() values there, none elsewhere). */
+      void
+      gather(const VectorType &v, std::vector<double> &host_values) const;
+
+      /** Scatters host values into a distributed vector (the inverse of gather()). */
+      void
+      scatter(const std::vector<double> &host_values, VectorType &v) const;
+
+      /**
+       * Entries (A^{-1})_{i j} for the pairs the host lists: @p columns[k] and the rows
+       * @p rows[k] (global indices; each column at most once). @p values[k][r] is the
+       * entry of rows[k][r], on the host (the other ranks pass empty lists and get none).
+       * (MUMPS computes entries of A^{-1} only: its ICNTL(9), the transposed solve, does
+       * not apply here; entries of A^{-T} are those of A^{-1} with rows and columns
+       * swapped.)
+       */
+      void
+      inverse_entries(const std::vector<types::global_dof_index>              &columns,
+                      const std::vector<std::vector<types::global_dof_index>> &rows,
+                      std::vector<std::vector<double>>                        &values);
+
+      /**
+       * Memory of the factorisation in MB, summed over the ranks (MUMPS's INFOG(22): what
+       * the factorisation used at its peak).
+       */
+      double
+      memory_mb() const
+      {
+        return memory;
+      }
+
+      /** Entries of the factors (MUMPS's INFOG(29)). */
+      std::int64_t
+      factor_entries() const
+      {
+        return n_factor_entries;
+      }
+
+    private:
+      /** Runs MUMPS phase @p job; RunAborted on an error (@p phase names it). */
+      void
+      run(const int job, const char *phase);
+
+      struct Instance;
+      std::unique_ptr<Instance>      instance;
+      MPI_Comm                       comm = MPI_COMM_SELF;
+      bool                           host      = true;
+      bool                           symmetric = false;
+      types::global_dof_index        n    = 0;
+      std::string                    what;
+      std::unique_ptr<Epetra_Map>    host_map;
+      std::unique_ptr<Epetra_Map>    row_map;
+      std::unique_ptr<Epetra_Import> to_host; ///< from the row map to the host's map
+      // the matrix in MUMPS's distributed coordinate format (1-based), kept while it is
+      // factorised
+      std::vector<int>    rows_1, columns_1;
+      std::vector<double> values;
+      double              memory           = 0;
+      std::int64_t        n_factor_entries = 0;
+    };
+  } // namespace lac
+} // namespace ifem
