@@ -55,3 +55,8 @@ ifem_add_bench_test(NAME stability_study
 ifem_add_bench_test(NAME sign_flip_check
   COMMAND ${_py} ${IFEM_BENCH}/sign_flip_check.py --ifem ${_ifem} --only "cavity BE rho_s 2.5 ref 3 fluid 8"
   EXPECT "1 of 1 cases sorted right")
+# the semi-implicit step's cost against the explicit one's, 30 steps each (issue 18's
+# measure; the ratio is printed, not asserted: timings are the machine's)
+ifem_add_bench_test(NAME semi_implicit_cost
+  COMMAND bash ${IFEM_BENCH}/semi_implicit_cost.sh --short
+  EXPECT "semi-implicit / explicit per step [0-9.]+ \\([0-9.]+ ms / [0-9.]+ ms\\)")
