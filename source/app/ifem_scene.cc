@@ -512,7 +512,7 @@ namespace ifem
           pcout << "  output in " << output.directory() << ":" << output.series_files("")
                 << " (" << output.max_records() << " records each), solid_quantities.csv\n";
         }
-      print_summary(fluid, mismatch, adaptation, wall_clock, timer, n_steps);
+      print_summary(fluid, solver, mismatch, adaptation, wall_clock, timer, n_steps);
     }
 
 
@@ -649,6 +649,7 @@ namespace ifem
     template <int dim>
     void
     IFEMScene<dim>::print_summary(const fluid::NavierStokes<dim> &fluid,
+                                  const IFEMSolver<dim>          &solver,
                                   const IdentityMismatch         &mismatch,
                                   const AdaptationRecord         &adaptation,
                                   const Timer                    &wall_clock,
@@ -696,12 +697,26 @@ namespace ifem
                 << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size
-                << "), " << stats.capacitance_columns
-                << " band DoFs with J^-1 computed on them (held now "
-                << stats.capacitance_band << ", the band cut down "
-                << stats.capacitance_compactions << " times); capacitance solver memory "
-                << std::setprecision(1) << stats.capacitance_memory << " MB (peak "
-                << stats.capacitance_peak_memory << " MB)" << std::defaultfloat << "\n";
+                << "; in the solid points' space " << stats.capacitance_lu
+                << " LU factorisations, " << stats.capacitance_reference_solves
+                << " solves preconditioned by an earlier one, "
+                << double(stats.capacitance_reference_iterations) /
+                     std::max<std::size_t>(stats.capacitance_reference_solves, 1)
+                << " GMRES iterations each), " << stats.capacitance_columns
+                << " band DoFs with J^-1 computed on them (held now " << stats.capacitance_band
+                << ", the band cut down " << stats.capacitance_compactions
+                << " times); capacitance solver memory " << std::setprecision(1)
+                << stats.capacitance_memory << " MB (peak " << stats.capacitance_peak_memory
+                << " MB)" << std::defaultfloat << "\n";
+        }
+      // (deterministic: printed also without timing when the tangent may be kept)
+      if (ifem_parameters.scheme == IFEMParameters::Scheme::semi_implicit &&
+          (options.print_timing || ifem_parameters.tangent_update_tolerance > 0))
+        {
+          const auto [computed, kept] = solver.tangent_counts();
+          pcout << "  tangent stiffness: computed " << computed << " times, kept for " << kept
+                << " steps (IFEM/Tangent update tolerance = "
+                << ifem_parameters.tangent_update_tolerance << ")\n";
         }
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()

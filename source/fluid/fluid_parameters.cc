@@ -110,7 +110,8 @@ namespace ifem
           "pressure mass matrix for the Schur complement).");
         prm.add_parameter("Direct solver package",
                           direct_solver_package,
-                          "The Amesos package used by the direct solver.",
+                          "The Amesos package used by the direct solver (the semi-implicit "
+                          "coupling's capacitance solve calls MUMPS itself).",
                           Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"));
         prm.add_parameter("Linear relative tolerance",
                           linear_relative_tolerance,

@@ -34,16 +34,18 @@ namespace ifem
         "+ dt Phi v^{n+1}, and its force is linearised about x^n, so the fluid's matrix gains "
         "Phi^T ((1 - rho/rho_s) M / dt + dt K) Phi (M the lumped mass, K the tangent "
         "stiffness, and the tethers' springs and dampers): stable at the fluid's own time "
-        "step for stiff solids (doc/ifem.md). Needs Fluid/Linear solver = direct and one "
-        "MPI rank.");
+        "step for stiff solids (doc/ifem.md). Needs Fluid/Linear solver = direct; runs on "
+        "any number of MPI ranks (the solid and its dense capacitance work stay on every "
+        "rank and on rank 0).");
       semi_implicit_solvers.add_parameter(
         prm,
         "Semi-implicit solver",
         semi_implicit_solve.capacitance,
         "How the fluid's system with the semi-implicit coupling's term Phi^T C Phi is solved. "
         "capacitance: exactly, with the fluid's own factorisation, through a dense "
-        "capacitance matrix (see 'Capacitance space'; the columns of J^{-1} on the fluid "
-        "nodes the kernels reach are computed once): two back-substitutions and one dense "
+        "capacitance matrix (see 'Capacitance space'; J^{-1} on the fluid DoFs the kernels "
+        "reach is computed once, as selected entries of the inverse by MUMPS): two "
+        "back-substitutions and one dense "
         "LU per step, whatever the stiffness; for steps whose fluid matrix is new (the first "
         "two of BDF2) GMRES is "
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
@@ -80,6 +82,19 @@ namespace ifem
                         "GMRES iterations of one solve before the factorisation is renewed "
                         "(and, right after a renewal, before the run stops).",
                         Patterns::Integer(1));
+      prm.add_parameter(
+        "Tangent update tolerance",
+        tangent_update_tolerance,
+        "The semi-implicit coupling's tangent stiffness K (in Phi^T (... + dt K) Phi) is "
+        "kept from step to step while the solid's strain has changed by less than this "
+        "since K was computed: the largest over the solid's cells of the spread of the "
+        "displacement change over the cell's nodes, per component, divided by the cell's "
+        "reference diameter (a rigid translation does not count; a rotation by theta counts "
+        "about theta). 0: a new K every step. The internal force is evaluated at every "
+        "step's displacement either way: only the implicit part dt K v^{n+1} lags "
+        "(doc/ifem.md has its measured effect on the answer). A checkpoint keeps the "
+        "displacement K belongs to, so a restart continues with the same K.",
+        Patterns::Double(0));
       prm.add_parameter(
         "Artificial fluid viscous stress",
         artificial_fluid_viscous_stress,

@@ -1,7 +1,9 @@
 #include <ifem/base/input_error.h>
 #include <ifem/ifem/ifem_solver.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace ifem
@@ -25,10 +27,6 @@ namespace ifem
     owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
     if (parameters.scheme == IFEMParameters::Scheme::semi_implicit)
       {
-        IFEM_CHECK_INPUT(Utilities::MPI::n_mpi_processes(comm) == 1,
-                         "IFEM/Coupling scheme: the semi-implicit coupling runs on one MPI "
-                         "rank in this version (its matrix needs every row of Phi on the "
-                         "rank); run with one rank or use the explicit coupling");
         IFEM_CHECK_INPUT(!coupling.get_point_map(),
                          "Coupling/Points: quadrature coupling points need IFEM/Coupling "
                          "scheme = explicit in this version (the semi-implicit operator is "
@@ -206,11 +204,61 @@ namespace ifem
 
 
   template <int dim>
+  double
+  IFEMSolver<dim>::strain_change(const Vector<double> &u_K) const
+  {
+    const auto                          &dof_handler = solid.get_dof_handler();
+    const auto                          &fe          = dof_handler.get_fe();
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    double                               change = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators()) // all: the solid is replicated
+      {
+        cell->get_dof_indices(dofs);
+        std::array<double, dim> low, high;
+        low.fill(std::numeric_limits<double>::max());
+        high.fill(-std::numeric_limits<double>::max());
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          {
+            const unsigned int c = fe.system_to_component_index(i).first;
+            const double       d = solid.displacement[dofs[i]] - u_K[dofs[i]];
+            low[c]               = std::min(low[c], d);
+            high[c]              = std::max(high[c], d);
+          }
+        for (unsigned int c = 0; c < dim; ++c)
+          change = std::max(change, (high[c] - low[c]) / cell->diameter());
+      }
+    return change;
+  }
+
+
+
+  template <int dim>
   void
   IFEMSolver<dim>::linearise_solid()
   {
+    const double tolerance = parameters.tangent_update_tolerance;
+    if (tolerance > 0 && n_tangents > 0 && strain_change(tangent_displacement) <= tolerance)
+      {
+        TimerOutput::Scope scope(timer, "ifem: internal force (tangent kept)");
+        solid.internal_force(solid.displacement, internal_force);
+        ++n_tangents_kept;
+      }
+    else
+      linearise_solid_with_tangent_at(solid.displacement);
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::linearise_solid_with_tangent_at(const Vector<double> &u_K)
+  {
     TimerOutput::Scope scope(timer, "ifem: tangent stiffness");
-    solid.tangent_stiffness(solid.displacement, stiffness, internal_force);
+    solid.tangent_stiffness(u_K, stiffness, internal_force);
+    tangent_displacement = u_K;
+    ++n_tangents;
+    if (&u_K != &solid.displacement && u_K != solid.displacement)
+      solid.internal_force(solid.displacement, internal_force);
   }
 
 
@@ -476,8 +524,10 @@ namespace ifem
     state.velocity     = solid.velocity;
     state.old_velocity = old_velocity;
     state.force        = force;
-    state.power        = last_power;
-    state.momentum     = last_momentum;
+    state.tangent_displacement =
+      tangent_displacement.size() > 0 ? tangent_displacement : solid.displacement;
+    state.power    = last_power;
+    state.momentum = last_momentum;
     return state;
   }
 
@@ -497,7 +547,9 @@ namespace ifem
     solid.time         = fluid.time();
     coupling.move(current_points());
     if (immersed_operator)
-      linearise_solid();
+      linearise_solid_with_tangent_at(state.tangent_displacement.size() > 0 ?
+                                        state.tangent_displacement :
+                                        solid.displacement);
     velocity_at_points.reinit(dim * solid.n_nodes());
     force_at_points.reinit(dim * solid.n_nodes());
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)
@@ -514,16 +566,17 @@ namespace ifem
   void
   IFEMSolver<dim>::save(io::CheckpointData &data) const
   {
-    const State state                 = get_state();
-    data.arrays["ifem/fluid present"] = io::gather(state.fluid.present);
-    data.arrays["ifem/fluid old"]     = io::gather(state.fluid.old);
-    data.arrays["ifem/fluid clock"]   = {state.fluid.time,
-                                         state.fluid.last_dt,
-                                         double(state.fluid.n_steps)};
-    data.arrays["ifem/displacement"]  = io::to_std(state.displacement);
-    data.arrays["ifem/velocity"]      = io::to_std(state.velocity);
-    data.arrays["ifem/old velocity"]  = io::to_std(state.old_velocity);
-    data.arrays["ifem/force"]         = io::to_std(state.force);
+    const State state                        = get_state();
+    data.arrays["ifem/fluid present"]        = io::gather(state.fluid.present);
+    data.arrays["ifem/fluid old"]            = io::gather(state.fluid.old);
+    data.arrays["ifem/fluid clock"]          = {state.fluid.time,
+                                                state.fluid.last_dt,
+                                                double(state.fluid.n_steps)};
+    data.arrays["ifem/displacement"]         = io::to_std(state.displacement);
+    data.arrays["ifem/velocity"]             = io::to_std(state.velocity);
+    data.arrays["ifem/old velocity"]         = io::to_std(state.old_velocity);
+    data.arrays["ifem/force"]                = io::to_std(state.force);
+    data.arrays["ifem/tangent displacement"] = io::to_std(state.tangent_displacement);
     if (refinement)
       {
         data.texts["ifem/fluid mesh"] = refinement->mesh_record();
@@ -590,6 +643,10 @@ namespace ifem
     state.velocity      = io::from_std(data.array("ifem/velocity"));
     state.old_velocity  = io::from_std(data.array("ifem/old velocity"));
     state.force         = io::from_std(data.array("ifem/force"));
+    // (a checkpoint written before the tangent could be kept: K at the displacement)
+    state.tangent_displacement = data.arrays.count("ifem/tangent displacement") > 0 ?
+                                   io::from_std(data.array("ifem/tangent displacement")) :
+                                   state.displacement;
     set_state(state);
   }
 

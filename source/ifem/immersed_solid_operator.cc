@@ -5,7 +5,7 @@
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
-#include <unordered_map>
+#include <array>
 
 namespace ifem
 {
@@ -99,91 +99,71 @@ namespace ifem
 
   template <int dim>
   void
-  ImmersedSolidOperator<dim>::update_row_index() const
+  ImmersedSolidOperator<dim>::factor_rows(lac::SparseRows &P) const
   {
-    row_of_point.assign(point_to_dof.size() / dim, -1);
-    for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
-      row_of_point[coupling.local_row_point(r)] = r;
-    for (const int r : row_of_point)
-      AssertThrow(r >= 0,
-                  ExcMessage("ImmersedSolidOperator: a solid point's row of Phi is on "
-                             "another rank (the semi-implicit coupling runs on one MPI "
-                             "rank)"));
-  }
-
-
-
-  template <int dim>
-  void
-  ImmersedSolidOperator<dim>::factor_row(const unsigned int                    i,
-                                         std::vector<types::global_dof_index> &dofs,
-                                         std::vector<double>                  &weights) const
-  {
-    if (i == 0)
-      update_row_index(); // the particles may have been re-sorted since the last call
-    const unsigned int I = i / dim, c = i % dim;
-    const auto        &nodes = coupling.get_nodes();
-    const auto         row   = coupling.local_row(row_of_point[I]);
-    dofs.resize(row.size());
-    weights.resize(row.size());
-    for (unsigned int k = 0; k < row.size(); ++k)
-      {
-        dofs[k]    = nodes.dofs[row[k].first][c];
-        weights[k] = row[k].second;
-      }
-  }
-
-
-
-  template <int dim>
-  void
-  ImmersedSolidOperator<dim>::for_each_block(const BlockFunction &block) const
-  {
-    update_row_index();
-    const auto &nodes = coupling.get_nodes();
-
-    std::unordered_map<unsigned int, unsigned int> slot_of_node; // fluid node -> column slot
-    std::vector<unsigned int>                      column_nodes;
-    std::vector<types::global_dof_index>           rows, columns;
-    FullMatrix<double>                             G, B;
+    // this rank's rows: per point, its id, its number of fluid nodes, their DoFs (dim per
+    // node) and weights
+    std::vector<types::global_dof_index> dofs;
+    std::vector<double>                  weights;
+    std::vector<unsigned int>            points;
+    const auto                          &nodes = coupling.get_nodes();
     for (unsigned int r = 0; r < coupling.n_local_rows(); ++r)
       {
-        const unsigned int I = coupling.local_row_point(r);
-        // the fluid nodes that C couples point I to: the supports of its neighbours K
-        slot_of_node.clear();
-        column_nodes.clear();
-        for (unsigned int c = 0; c < dim; ++c)
-          for (auto it = C.begin(dim * I + c); it != C.end(dim * I + c); ++it)
-            for (const auto &[k, w] : coupling.local_row(row_of_point[it->column() / dim]))
-              if (slot_of_node.emplace(k, column_nodes.size()).second)
-                column_nodes.push_back(k);
-
-        // G = (C Phi)_I: dim rows, dim * |columns| columns
-        G.reinit(dim, dim * column_nodes.size());
-        for (unsigned int c = 0; c < dim; ++c)
-          for (auto it = C.begin(dim * I + c); it != C.end(dim * I + c); ++it)
-            {
-              const unsigned int K = it->column() / dim, d = it->column() % dim;
-              for (const auto &[k, w] : coupling.local_row(row_of_point[K]))
-                G(c, dim * slot_of_node[k] + d) += it->value() * w;
-            }
-
-        // B = Phi_I^T G
         const auto row = coupling.local_row(r);
-        B.reinit(dim * row.size(), G.n());
-        rows.resize(dim * row.size());
-        for (unsigned int j = 0; j < row.size(); ++j)
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              rows[dim * j + c] = nodes.dofs[row[j].first][c];
-              for (unsigned int col = 0; col < G.n(); ++col)
-                B(dim * j + c, col) = row[j].second * G(c, col);
-            }
-        columns.resize(G.n());
-        for (unsigned int s = 0; s < column_nodes.size(); ++s)
-          for (unsigned int d = 0; d < dim; ++d)
-            columns[dim * s + d] = nodes.dofs[column_nodes[s]][d];
-        block(rows, columns, B);
+        points.push_back(coupling.local_row_point(r));
+        points.push_back(row.size());
+        for (const auto &[J, w] : row)
+          {
+            for (unsigned int c = 0; c < dim; ++c)
+              dofs.push_back(nodes.dofs[J][c]);
+            weights.push_back(w);
+          }
+      }
+    const MPI_Comm                                    comm = coupling.get_communicator();
+    std::vector<std::vector<unsigned int>>            all_points;
+    std::vector<std::vector<types::global_dof_index>> all_dofs;
+    std::vector<std::vector<double>>                  all_weights;
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        all_points  = Utilities::MPI::all_gather(comm, points);
+        all_dofs    = Utilities::MPI::all_gather(comm, dofs);
+        all_weights = Utilities::MPI::all_gather(comm, weights);
+      }
+    else
+      {
+        all_points  = {std::move(points)};
+        all_dofs    = {std::move(dofs)};
+        all_weights = {std::move(weights)};
+      }
+
+    // where each point's row is: (rank, first node entry, number of nodes)
+    const unsigned int                      n_points = point_to_dof.size() / dim;
+    std::vector<std::array<std::size_t, 3>> where(n_points, {{0, 0, 0}});
+    std::vector<char>                       found(n_points, 0);
+    for (unsigned int rank = 0; rank < all_points.size(); ++rank)
+      for (std::size_t k = 0, first = 0; k < all_points[rank].size(); k += 2)
+        {
+          const unsigned int I = all_points[rank][k], n = all_points[rank][k + 1];
+          AssertThrow(I < n_points && !found[I],
+                      ExcMessage("ImmersedSolidOperator: the rows of Phi do not match the "
+                                 "solid's points"));
+          where[I] = {{rank, first, n}};
+          found[I] = 1;
+          first += n;
+        }
+    P.clear();
+    for (unsigned int I = 0; I < n_points; ++I)
+      {
+        AssertThrow(found[I],
+                    ExcMessage("ImmersedSolidOperator: solid point " + std::to_string(I) +
+                               " has no row of Phi on any rank"));
+        const auto [rank, first, n] = where[I];
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            for (std::size_t j = first; j < first + n; ++j)
+              P.add(all_dofs[rank][dim * j + c], all_weights[rank][j]);
+            P.end_row();
+          }
       }
   }
 

@@ -8,6 +8,7 @@
 #include <ifem/lac/function_operator.h>
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace ifem
 {
@@ -98,9 +99,13 @@ namespace ifem
             ++statistics_.capacitance_band_solves;
           statistics_.capacitance_size = capacitance->last_system_size();
           statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
-          statistics_.capacitance_band        = capacitance->band_size();
-          statistics_.capacitance_compactions = capacitance->n_band_compactions();
-          statistics_.capacitance_memory      = capacitance->memory_mb();
+          const auto counts                            = capacitance->point_space_counts();
+          statistics_.capacitance_lu                   = counts[0];
+          statistics_.capacitance_reference_solves     = counts[1];
+          statistics_.capacitance_reference_iterations = counts[2];
+          statistics_.capacitance_band                 = capacitance->band_size();
+          statistics_.capacitance_compactions          = capacitance->n_band_compactions();
+          statistics_.capacitance_memory               = capacitance->memory_mb();
           statistics_.capacitance_peak_memory =
             std::max(statistics_.capacitance_peak_memory, statistics_.capacitance_memory);
           last_linear_iterations = 0;
@@ -147,22 +152,62 @@ namespace ifem
       TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
       Timer              clock;
       coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
-      // the blocks' rows may be owned by another rank: the pattern and the matrix take them
-      // on the rows this rank can see
+      // L = P^T C P with P condensed (on every rank), row by row of P: row i of P times
+      // row i of C P; each rank adds the rows of L that it owns
+      SparseRows P;
+      op->factor_rows(P);
+      P = condense_rows(P, constraints, owned, comm);
+      const SparseMatrix<double>                               &C = op->middle_matrix();
+      std::vector<types::global_dof_index>                      row_dofs, columns;
+      std::vector<double>                                       row_weights, CP;
+      std::unordered_map<types::global_dof_index, unsigned int> slot;
+      std::vector<double>                                       values;
+      const auto for_each_owned_row = [&](const auto &add_row) {
+        for (unsigned int i = 0; i < P.n_rows(); ++i)
+          {
+            row_dofs.clear();
+            row_weights.clear();
+            for (std::size_t k = P.offsets[i]; k < P.offsets[i + 1]; ++k)
+              if (owned.is_element(P.columns[k]))
+                {
+                  row_dofs.push_back(P.columns[k]);
+                  row_weights.push_back(P.values[k]);
+                }
+            if (row_dofs.empty())
+              continue;
+            // (C P)(i, :) on the DoFs of the points C couples i to
+            slot.clear();
+            columns.clear();
+            CP.clear();
+            for (auto it = C.begin(i); it != C.end(i); ++it)
+              for (std::size_t k = P.offsets[it->column()]; k < P.offsets[it->column() + 1];
+                   ++k)
+                {
+                  const auto [s, is_new] = slot.emplace(P.columns[k], columns.size());
+                  if (is_new)
+                    {
+                      columns.push_back(P.columns[k]);
+                      CP.push_back(0.);
+                    }
+                  CP[s->second] += it->value() * P.values[k];
+                }
+            for (unsigned int a = 0; a < row_dofs.size(); ++a)
+              add_row(row_dofs[a], row_weights[a]);
+          }
+      };
       TrilinosWrappers::SparsityPattern sparsity(owned, owned, relevant, comm);
       make_sparsity(sparsity);
-      op->for_each_block([&](const std::vector<types::global_dof_index> &rows,
-                             const std::vector<types::global_dof_index> &columns,
-                             const FullMatrix<double> &) {
-        constraints.add_entries_local_to_global(rows, columns, sparsity, false);
+      for_each_owned_row([&](const types::global_dof_index row, const double) {
+        sparsity.add_entries(row, columns.begin(), columns.end());
       });
       sparsity.compress();
       coupled_matrix.reinit(sparsity);
       coupled_matrix.add(1.0, J);
-      op->for_each_block([&](const std::vector<types::global_dof_index> &rows,
-                             const std::vector<types::global_dof_index> &columns,
-                             const FullMatrix<double>                   &block) {
-        constraints.distribute_local_to_global(block, rows, columns, coupled_matrix);
+      for_each_owned_row([&](const types::global_dof_index row, const double weight) {
+        values.resize(CP.size());
+        for (unsigned int b = 0; b < CP.size(); ++b)
+          values[b] = weight * CP[b];
+        coupled_matrix.add(row, columns.size(), columns.data(), values.data(), false);
       });
       coupled_matrix.compress(VectorOperation::add);
 

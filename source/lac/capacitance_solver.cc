@@ -1,7 +1,13 @@
+#include <deal.II/base/timer.h>
+
 #include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 
 #include <ifem/base/input_error.h>
 #include <ifem/lac/capacitance_solver.h>
+#include <ifem/lac/condensation.h>
+#include <ifem/lac/function_operator.h>
 
 namespace ifem
 {
@@ -41,7 +47,8 @@ namespace ifem
       column_dofs.clear();
       G.clear();
       G.shrink_to_fit();
-      capacity = 0;
+      capacity       = 0;
+      reference_size = 0;
     }
 
 
@@ -49,9 +56,8 @@ namespace ifem
     double
     CapacitanceSolver::memory_mb() const
     {
-      const double dense = G.capacity() + TT.m() * TT.n() + S.m() * S.n() +
-                           W.m() * W.n() + capacitance.m() * capacitance.n() +
-                           G_active.m() * G_active.n();
+      const double dense = G.capacity() + TT.m() * TT.n() + S.m() * S.n() + W.m() * W.n() +
+                           capacitance.m() * capacitance.n() + G_active.m() * G_active.n();
       return factorisation.memory_mb() + 8 * dense / 1e6;
     }
 
@@ -78,8 +84,8 @@ namespace ifem
         }
       // the new columns on every band row, and the new rows on the old columns (for a
       // symmetric J those are the new columns' old rows)
-      const bool                                        symmetric = factorisation.is_symmetric();
-      std::vector<types::global_dof_index>              columns;
+      const bool                           symmetric = factorisation.is_symmetric();
+      std::vector<types::global_dof_index> columns;
       std::vector<std::vector<types::global_dof_index>> rows;
       if (factorisation.is_host())
         {
@@ -118,28 +124,20 @@ namespace ifem
                              const CapacitanceSpace space)
     {
       Assert(is_factorised(), ExcInternalError());
-      const SparseMatrix<double> *C = L.middle_matrix();
-      Assert(C != nullptr && C->m() == L.n_factor_rows(), ExcInternalError());
+      const SparseMatrix<double> *C = &L.middle_matrix();
+      Assert(C->m() == L.n_factor_rows(), ExcInternalError());
 
-      // P with condensed columns, and the columns of J^{-1} its band needs
+      // P with condensed columns (on every rank), and the columns of J^{-1} its band needs
       std::vector<std::vector<std::pair<types::global_dof_index, double>>> dof_rows(
         L.n_factor_rows());
       {
-        std::vector<types::global_dof_index>                dofs;
-        std::vector<double>                                 weights;
-        std::unordered_map<types::global_dof_index, double> row;
+        SparseRows P;
+        L.factor_rows(P);
+        P = condense_rows(P, constraints, r.locally_owned_elements(), r.get_mpi_communicator());
+        AssertDimension(P.n_rows(), dof_rows.size());
         for (unsigned int i = 0; i < dof_rows.size(); ++i)
-          {
-            L.factor_row(i, dofs, weights);
-            row.clear();
-            for (unsigned int k = 0; k < dofs.size(); ++k)
-              if (!constraints.is_constrained(dofs[k]))
-                row[dofs[k]] += weights[k];
-              else if (const auto *entries = constraints.get_constraint_entries(dofs[k]))
-                for (const auto &[master, c] : *entries) // a Dirichlet DoF has none
-                  row[master] += c * weights[k];
-            dof_rows[i].assign(row.begin(), row.end());
-          }
+          for (std::size_t k = P.offsets[i]; k < P.offsets[i + 1]; ++k)
+            dof_rows[i].emplace_back(P.columns[k], P.values[k]);
       }
       // The band keeps the DoFs of where the solid has been: once they are more than half
       // of it, G is cut down to the DoFs reached now (its memory stays bounded by the
@@ -254,20 +252,30 @@ namespace ifem
 
       // z = J^{-1} r; x = z - J^{-1} b with b from the capacitance system (on the host)
       std::vector<double> z, b;
-      factorisation.gather(r, z);
-      factorisation.solve_on_host(z, 1, false);
-      if (factorisation.is_host())
-        {
-          b.assign(z.size(), 0.);
-          if (last_space == CapacitanceSpace::solid_points)
-            solve_in_point_space(*C, z, b);
-          else
-            solve_in_band_space(*C, z, b);
-        }
-      factorisation.solve_on_host(b, 1, false);
-      for (std::size_t i = 0; i < z.size(); ++i)
-        z[i] -= b[i];
-      factorisation.scatter(z, x);
+      {
+        TimerOutput::Scope back(timer, "fluid: capacitance, back-substitutions");
+        factorisation.gather(r, z);
+        factorisation.solve_on_host(z, 1, false);
+      }
+      {
+        // (the scope on every rank: the timer's sections are collective)
+        TimerOutput::Scope dense(timer, "fluid: capacitance, dense system (rank 0)");
+        if (factorisation.is_host())
+          {
+            b.assign(z.size(), 0.);
+            if (last_space == CapacitanceSpace::solid_points)
+              solve_in_point_space(*C, z, b);
+            else
+              solve_in_band_space(*C, z, b);
+          }
+      }
+      {
+        TimerOutput::Scope back(timer, "fluid: capacitance, back-substitutions");
+        factorisation.solve_on_host(b, 1, false);
+        for (std::size_t i = 0; i < z.size(); ++i)
+          z[i] -= b[i];
+        factorisation.scatter(z, x);
+      }
     }
 
 
@@ -295,6 +303,96 @@ namespace ifem
     CapacitanceSolver::solve_in_point_space(const SparseMatrix<double> &C,
                                             const std::vector<double>  &z,
                                             std::vector<double>        &b)
+    {
+      const unsigned int n = rows.size();
+      // (I + S C) y = P z, b = P^T C y
+      Vector<double> y(n), rhs(n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (const auto &[c, w] : rows[i])
+          rhs[i] += w * z[active_dofs[c]];
+      // The LU factors of an earlier step serve while the iterations they need have cost
+      // less in all than forming and factorising anew (the rule that minimises the cost
+      // per step when the iterations grow steadily with the solid's motion)
+      Timer clock;
+      if (reference_size == n && reference_time < lu_time && solve_with_reference(C, rhs, y))
+        reference_time += clock.wall_time();
+      else
+        {
+          clock.restart();
+          form_point_space_matrix(C);
+          factorise_capacitance("solid points'");
+          lu_time        = clock.wall_time();
+          reference_time = 0;
+          reference_size = n;
+          ++n_lu;
+          y = rhs;
+          capacitance.solve(y);
+        }
+      Vector<double> q(n);
+      C.vmult(q, y);
+      for (unsigned int i = 0; i < n; ++i)
+        for (const auto &[c, w] : rows[i])
+          b[active_dofs[c]] += w * q[i];
+    }
+
+
+
+    bool
+    CapacitanceSolver::solve_with_reference(const SparseMatrix<double> &C,
+                                            const Vector<double>       &rhs,
+                                            Vector<double>             &y)
+    {
+      const unsigned int n  = rows.size();
+      const unsigned int nb = active_dofs.size();
+      // M u = u + P G P^T C u with this solve's P, G and C, without forming M
+      Vector<double> cu(n), band_in(nb), band_out(nb);
+      const auto     M = [&](Vector<double> &dst, const Vector<double> &src) {
+        C.vmult(cu, src);
+        band_in = 0;
+        for (unsigned int i = 0; i < n; ++i)
+          for (const auto &[c, w] : rows[i])
+            band_in[c] += w * cu[i];
+        G_active.vmult(band_out, band_in);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            double s = src[i];
+            for (const auto &[c, w] : rows[i])
+              s += w * band_out[c];
+            dst[i] = s;
+          }
+      };
+      // preconditioned by the LU factors of M at the step that formed it
+      const auto reference = [&](Vector<double> &dst, const Vector<double> &src) {
+        dst = src;
+        capacitance.solve(dst);
+      };
+      SolverControl               control(max_reference_iterations,
+                            reference_tolerance * rhs.l2_norm(),
+                            false,
+                            false);
+      SolverGMRES<Vector<double>> gmres(
+        control,
+        SolverGMRES<Vector<double>>::AdditionalData(max_reference_iterations + 2, true));
+      try
+        {
+          gmres.solve(make_function_operator<Vector<double>>(M),
+                      y,
+                      rhs,
+                      make_function_operator<Vector<double>>(reference));
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          return false;
+        }
+      n_reference_iterations += control.last_step();
+      ++n_reference_solves;
+      return true;
+    }
+
+
+
+    void
+    CapacitanceSolver::form_point_space_matrix(const SparseMatrix<double> &C)
     {
       const unsigned int n  = rows.size();
       const unsigned int nb = active_dofs.size();
@@ -355,19 +453,6 @@ namespace ifem
                 m_j[i] += v * s_k[i];
             }
         }
-      factorise_capacitance("solid points'");
-
-      // (I + S C) y = P z, b = P^T C y
-      Vector<double> y(n);
-      for (unsigned int i = 0; i < n; ++i)
-        for (const auto &[c, w] : rows[i])
-          y[i] += w * z[active_dofs[c]];
-      capacitance.solve(y);
-      Vector<double> q(n);
-      C.vmult(q, y);
-      for (unsigned int i = 0; i < n; ++i)
-        for (const auto &[c, w] : rows[i])
-          b[active_dofs[c]] += w * q[i];
     }
 
 
@@ -408,6 +493,7 @@ namespace ifem
             }
         }
       // (I + W G) u = W z_B, b = E u
+      reference_size = 0; // the point space's LU factors are overwritten
       capacitance.reinit(nb, nb);
       W.mmult(capacitance, G_active);
       for (unsigned int a = 0; a < nb; ++a)

@@ -21,13 +21,21 @@ ifem_add_prm_test(NAME falling_disk_local_refinement ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_re1_st1_short ABS 1e-10 REL 1e-6)
 
 # The semi-implicit coupling (issue 6): rest with a singular C, the power identity, the
-# leaflet far above the explicit bound, the refusal on two ranks
+# leaflet far above the explicit bound; on two ranks (issue 18) the same expected output
+# as on one
 ifem_add_prm_test(NAME ifem_neutral_rest_semi_implicit ABS 1e-12 DEBUG)
 ifem_add_prm_test(NAME falling_disk_semi_implicit_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_points_short ABS 1e-10 REL 1e-6)
-ifem_add_prm_test(NAME semi_implicit_two_ranks_refused NPROC 2 EXIT 1)
+ifem_add_prm_test(NAME falling_disk_semi_implicit_short NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_short NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short NPROC 2 ABS 1e-10 REL 1e-6)
+# the tangent stiffness kept while the strain changes little, and a restart that continues
+# with the kept tangent (its step-20 and final lines are the uninterrupted run's)
+ifem_add_prm_test(NAME leaflet_semi_implicit_tangent_kept_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_tangent_kept_resume SETUP restart_tangent_kept_first_half
+  ABS 1e-10 REL 1e-6)
 
 # The box may lie anywhere: the falling disk translated by (-1, -5) gives the untranslated
 # run's numbers (falling_disk_translated.prm), serially and on 2 ranks
@@ -87,6 +95,7 @@ ifem_add_unit_test(NAME solid_following_refinement ABS 1e-12 REL 1e-6 DEBUG)
 ifem_add_unit_test(NAME solid_following_refinement NPROC 2 ABS 1e-12 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_adaptive_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short NPROC 2 ABS 1e-10 REL 1e-6)
 # A restart on an adapted mesh: the checkpoint of step 30 (after a regrid) resumed to the
 # end of falling_disk_adaptive_short.prm; its lines are the uninterrupted run's (the CSV
 # series of the two runs are equal to the last bit except v_x, which is round-off, 1e-16),

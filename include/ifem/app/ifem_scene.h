@@ -140,6 +140,7 @@ namespace ifem
       /** The closing lines: the identities, the semi-implicit solves, the wall time. */
       void
       print_summary(const fluid::NavierStokes<dim> &fluid,
+                    const IFEMSolver<dim>          &solver,
                     const IdentityMismatch         &mismatch,
                     const AdaptationRecord         &adaptation,
                     const Timer                    &wall_clock,

@@ -172,6 +172,12 @@ namespace ifem
       {
         return nodes;
       }
+      /** The fluid triangulation's communicator. */
+      MPI_Comm
+      get_communicator() const
+      {
+        return communicator;
+      }
 
     private:
       /** The node table of the present mesh, with the kernel's checks. */

@@ -44,6 +44,12 @@ namespace ifem
     double time_step_safety_factor = 0.5;
     /** Run the explicit coupling above its bounds, with a warning instead of an error. */
     bool allow_unstable_time_step = false;
+    /**
+     * The semi-implicit coupling keeps its tangent stiffness while the solid's strain has
+     * changed by less than this since it was computed (IFEMSolver::strain_change()); 0: a
+     * new tangent every step.
+     */
+    double tangent_update_tolerance = 0;
     /** Compute sum_I F_I . v_I and b . v every step (the power identity). */
     bool check_power_identity = false;
   };

@@ -120,6 +120,25 @@ namespace ifem
     {
       return velocity_at_points;
     }
+    /**
+     * How the semi-implicit coupling's tangent stiffness was used: the number of times it
+     * was computed, and of steps that kept the previous one.
+     */
+    std::pair<unsigned int, unsigned int>
+    tangent_counts() const
+    {
+      return {n_tangents, n_tangents_kept};
+    }
+
+    /**
+     * The solid's strain change from @p u_K to the current displacement: the largest over
+     * the solid's cells and the components of (max - min of u - u_K over the cell's nodes)
+     * / the cell's reference diameter. Zero for a rigid translation, about theta for a
+     * rotation by theta.
+     */
+    double
+    strain_change(const Vector<double> &u_K) const;
+
     /** The nodes' lumped masses, per DoF of the solid. */
     const Vector<double> &
     lumped_mass() const
@@ -155,11 +174,13 @@ namespace ifem
     /** Everything a step starts from (for undoing a step, or a restart). */
     struct State
     {
-      typename fluid::NavierStokes<dim>::State  fluid;
-      Vector<double>                            displacement;
-      Vector<double>                            velocity;
-      Vector<double>                            old_velocity;
-      Vector<double>                            force;    ///< F_I of the next step, per DoF
+      typename fluid::NavierStokes<dim>::State fluid;
+      Vector<double>                           displacement;
+      Vector<double>                           velocity;
+      Vector<double>                           old_velocity;
+      Vector<double>                           force; ///< F_I of the next step, per DoF
+      /** The displacement the semi-implicit coupling's tangent K belongs to. */
+      Vector<double>                            tangent_displacement;
       std::pair<double, double>                 power;    ///< of the step that led here
       std::pair<Tensor<1, dim>, Tensor<1, dim>> momentum; ///< of the step that led here
     };
@@ -192,9 +213,15 @@ namespace ifem
     /** The semi-implicit step. */
     void
     advance_semi_implicit(const double dt);
-    /** K and the internal force at the current displacement (semi-implicit coupling). */
+    /**
+     * The internal force at the current displacement and, unless the tangent is kept
+     * (IFEMParameters::tangent_update_tolerance), K there too (semi-implicit coupling).
+     */
     void
     linearise_solid();
+    /** K at @p u_K and the internal force at the current displacement. */
+    void
+    linearise_solid_with_tangent_at(const Vector<double> &u_K);
     /**
      * Step (2') of the semi-implicit coupling: C in the added operator and
      * F_rem = (1 - rho/rho_s) m (v^n / dt + g) - f_int(u^n) - k u^n on the tethered nodes
@@ -262,8 +289,11 @@ namespace ifem
 
     // the semi-implicit coupling
     std::unique_ptr<ImmersedSolidOperator<dim>> immersed_operator;
-    SparseMatrix<double>                        stiffness;      ///< K at u^n
-    Vector<double>                              internal_force; ///< f_int(u^n)
-    Vector<double>                              remainder;      ///< F_rem, per DoF
+    SparseMatrix<double>                        stiffness; ///< K at tangent_displacement
+    Vector<double>                              tangent_displacement;
+    unsigned int                                n_tangents      = 0; ///< K computed
+    unsigned int                                n_tangents_kept = 0; ///< K kept for a step
+    Vector<double>                              internal_force;      ///< f_int(u^n)
+    Vector<double>                              remainder;           ///< F_rem, per DoF
   };
 } // namespace ifem

@@ -24,9 +24,10 @@ namespace ifem
    * then F = F_rem - C Phi v^{n+1}, and L v^{n+1} is minus its spread part.
    *
    * C is held in the coupling's point numbering (dim * node + component); solid DoF vectors
-   * are mapped to it. The factored form (P = Phi, middle matrix C) serves the fluid's
-   * capacitance solve. for_each_block() and factor_row() need every row of Phi on the rank
-   * (one MPI rank).
+   * are mapped to it. The factored form is P = Phi (row dim * I + c: point I's weights on
+   * the c-components of the fluid nodes) and the middle matrix C. The solid is replicated:
+   * each rank holds C whole, and the rows of Phi, which the rank owning a point's particle
+   * computes, are gathered on every rank when they are asked for.
    */
   template <int dim>
   class ImmersedSolidOperator : public lac::AddedOperator
@@ -48,24 +49,20 @@ namespace ifem
     void
     vmult_add(VectorType &dst, const VectorType &src) const override;
 
-    /** For each solid point I: rows of its kernel support, columns of the supports of the
-     * points C couples it to, block Phi_I^T (C Phi)_I. */
-    void
-    for_each_block(const BlockFunction &block) const override;
-
     unsigned int
     n_factor_rows() const override
     {
       return dof_to_point.size();
     }
+
+    /** Collective: all rows of Phi, from the ranks that own the points' particles. */
     void
-    factor_row(const unsigned int                    i,
-               std::vector<types::global_dof_index> &dofs,
-               std::vector<double>                  &weights) const override;
-    const SparseMatrix<double> *
+    factor_rows(lac::SparseRows &P) const override;
+
+    const SparseMatrix<double> &
     middle_matrix() const override
     {
-      return &C;
+      return C;
     }
 
     /** Point vector (dim * node + component) to solid DoF vector, and back. */
@@ -75,16 +72,11 @@ namespace ifem
     dofs_to_points(const Vector<double> &dofs, Vector<double> &points) const;
 
   private:
-    /** The local row of Phi of each point (every point is local: one rank). */
-    void
-    update_row_index() const;
-
     const coupling::CouplingOperator<dim> &coupling;
     std::vector<types::global_dof_index>   point_to_dof;
     std::vector<unsigned int>              dof_to_point;
     SparsityPattern                        point_sparsity;
     SparseMatrix<double>                   C; ///< point numbering
-    mutable std::vector<int>               row_of_point;
     mutable Vector<double>                 y_points, z_points;
   };
 } // namespace ifem

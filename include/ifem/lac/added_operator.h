@@ -2,11 +2,9 @@
 
 #include <deal.II/base/types.h>
 
-#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
-#include <functional>
 #include <vector>
 
 namespace ifem
@@ -16,10 +14,54 @@ namespace ifem
   namespace lac
   {
     /**
+     * Rows of a sparse matrix whose columns are fluid DoFs, in compressed form: row i holds
+     * the (columns[k], values[k]) for k from offsets[i] to offsets[i + 1].
+     */
+    struct SparseRows
+    {
+      std::vector<std::size_t>             offsets = {0};
+      std::vector<types::global_dof_index> columns;
+      std::vector<double>                  values;
+
+      unsigned int
+      n_rows() const
+      {
+        return offsets.size() - 1;
+      }
+      /** Forgets every row. */
+      void
+      clear()
+      {
+        offsets.assign(1, 0);
+        columns.clear();
+        values.clear();
+      }
+      /** Appends an entry to the last row (open it with end_row() of the one before). */
+      void
+      add(const types::global_dof_index column, const double value)
+      {
+        columns.push_back(column);
+        values.push_back(value);
+      }
+      /** Closes the row being appended to. */
+      void
+      end_row()
+      {
+        offsets.push_back(columns.size());
+      }
+    };
+
+
+
+    /**
      * A linear operator L on the fluid's velocity that something outside the fluid adds to
      * the momentum equation of every step: L v in the residual, L in the Jacobian. The
      * semi-implicit IFEM coupling is one (L = Phi^T C Phi, the immersed solid's linearised
      * response, see ImmersedSolidOperator).
+     *
+     * L is given in factored form, L = P^T C P: P has few rows (the solid's points) and
+     * fluid DoFs as columns, C is small and sparse. The solvers assemble L from these and
+     * solve with it by the capacitance matrix (CapacitanceSolver).
      *
      * L acts on unconstrained vectors: NavierStokes applies its constraints around it (a
      * hanging node's value is taken from its masters before, and its share is given to
@@ -30,11 +72,6 @@ namespace ifem
     public:
       using VectorType = TrilinosWrappers::MPI::Vector;
 
-      /** What for_each_block() hands over: rows, columns and the dense block of L. */
-      using BlockFunction = std::function<void(const std::vector<types::global_dof_index> &,
-                                               const std::vector<types::global_dof_index> &,
-                                               const FullMatrix<double> &)>;
-
       virtual ~AddedOperator() = default;
 
       /**
@@ -44,39 +81,20 @@ namespace ifem
       virtual void
       vmult_add(VectorType &dst, const VectorType &src) const = 0;
 
+      /** The number of rows of P. */
+      virtual unsigned int
+      n_factor_rows() const = 0;
+
       /**
-       * L as a sum of dense blocks: calls @p block(rows, columns, values) so that the sum of
-       * all blocks over the calls and the ranks is L (for assembling L into a matrix).
+       * Collective: every row of P on every rank, its fluid DoFs and weights
+       * (unconstrained: see condense_rows()).
        */
       virtual void
-      for_each_block(const BlockFunction &block) const = 0;
+      factor_rows(SparseRows &P) const = 0;
 
-      /** @name L in factored form, L = P^T C P, P with few rows, C small and sparse */
-      /** @{ */
-      /** The number of rows of P (0: no factored form). */
-      virtual unsigned int
-      n_factor_rows() const
-      {
-        return 0;
-      }
-      /** Row @p i of P: its fluid DoFs and weights (unconstrained); asked for in the order
-       * i = 0, 1, ... */
-      virtual void
-      factor_row(const unsigned int                    i,
-                 std::vector<types::global_dof_index> &dofs,
-                 std::vector<double>                  &weights) const
-      {
-        (void)i;
-        dofs.clear();
-        weights.clear();
-      }
-      /** C, n_factor_rows() square (nullptr: no factored form). */
-      virtual const SparseMatrix<double> *
-      middle_matrix() const
-      {
-        return nullptr;
-      }
-      /** @} */
+      /** C, n_factor_rows() square. */
+      virtual const SparseMatrix<double> &
+      middle_matrix() const = 0;
     };
 
 

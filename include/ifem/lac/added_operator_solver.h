@@ -54,12 +54,17 @@ namespace ifem
         unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
         unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
+        /** Point space: LU factorisations of I + S C, solves by GMRES preconditioned with
+         * an earlier one, and their iterations. */
+        std::size_t capacitance_lu                   = 0;
+        std::size_t capacitance_reference_solves     = 0;
+        std::size_t capacitance_reference_iterations = 0;
+        unsigned int capacitance_band        = 0; ///< band DoFs held after the last solve
+        unsigned int capacitance_compactions = 0; ///< band cut down to the reached DoFs
         /** The capacitance solver's memory (J's factorisation, J^{-1} on the band and the
          * dense work matrices), MB: after the last solve, and the largest. */
-        unsigned int capacitance_band         = 0; ///< band DoFs held after the last solve
-        unsigned int capacitance_compactions  = 0; ///< band cut down to the reached DoFs
         double       capacitance_memory      = 0;
-        double capacitance_peak_memory = 0;
+        double       capacitance_peak_memory = 0;
       };
 
       /** Adds the entries of J's sparsity pattern (constraints condensed) to its argument. */

@@ -13,6 +13,7 @@
 #include <ifem/lac/mumps_factorisation.h>
 
 
+#include <array>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -39,8 +40,13 @@ namespace ifem
      * whenever those left behind are the larger part of it (a falling solid's band does not
      * grow with the steps). A step then costs two back-substitutions, the
      * products S = P_B G P_B^T and S C, and the LU factorisation of the dense I + S C
-     * (size: rows of P). Nothing is iterated, so the cost does not grow with the solid's
-     * stiffness, unlike a factorisation of J + L reused as a preconditioner.
+     * (size: rows of P); while the solid moves little the LU factors of an earlier step
+     * precondition a GMRES on this step's I + S C instead, applied without forming it, and
+     * the factors are renewed once the iterations since have cost as much wall time as
+     * forming and factorising them did. The solution is
+     * that of the exact (J + L) x = r to the GMRES tolerance 1e-12, and the cost does not
+     * grow with the solid's stiffness, unlike a factorisation of J + L reused as a
+     * preconditioner of the whole system.
      *
      * The same identity can be written in the space of the band instead, with L = E W E^T
      * (E the band's unit columns, W = P_B^T C P_B):
@@ -56,8 +62,9 @@ namespace ifem
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
      * weight goes to its masters, Dirichlet DoFs drop out), so that x is the solution of
      * the condensed system. The dense work is done on MPI rank 0, where the right-hand
-     * sides are gathered for MUMPS; J's factorisation is distributed over the ranks.
-     * Every rank must be able to give every row of P (see AddedOperator::factor_row()).
+     * sides are gathered for MUMPS; J's factorisation is distributed over the ranks. P is
+     * condensed by the ranks that own its DoFs and then known on every rank
+     * (condense_rows()), which keep the band's numbering alike.
      */
     class CapacitanceSolver
     {
@@ -135,6 +142,17 @@ namespace ifem
         return n_compactions;
       }
 
+      /**
+       * How the point space's capacitance systems were solved since made: the LU
+       * factorisations of I + S C formed, the solves by GMRES preconditioned with the last
+       * such factorisation (see solve_with_reference()), and their iterations.
+       */
+      std::array<std::size_t, 3>
+      point_space_counts() const
+      {
+        return {{n_lu, n_reference_solves, n_reference_iterations}};
+      }
+
       /** Memory in MB: J's factorisation (all ranks) and G with its work matrices. */
       double
       memory_mb() const;
@@ -146,6 +164,23 @@ namespace ifem
       solve_in_point_space(const SparseMatrix<double> &C,
                            const std::vector<double>  &z,
                            std::vector<double>        &b);
+
+      /** capacitance = I + S C (S = P G P^T), by columns. */
+      void
+      form_point_space_matrix(const SparseMatrix<double> &C);
+
+      /**
+       * Solves (I + S C) y = rhs with this solve's P, G and C, without forming the matrix:
+       * GMRES (to a relative residual of reference_tolerance) preconditioned by the LU
+       * factors of I + S C at the step that last formed it, which stay a close
+       * approximation while the solid moves little (a few iterations of O(n^2) work each,
+       * against the O(n^3) of a new LU). False if it does not converge within
+       * max_reference_iterations (the caller then forms and factorises the matrix).
+       */
+      bool
+      solve_with_reference(const SparseMatrix<double> &C,
+                           const Vector<double>       &rhs,
+                           Vector<double>             &y);
 
       /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band). */
       void
@@ -190,6 +225,18 @@ namespace ifem
       // (band space), the capacitance matrix and its LU factors
       FullMatrix<double>       TT;
       LAPACKFullMatrix<double> S, W, capacitance;
+
+      /** The size of the point-space LU factors in @p capacitance (0: none). */
+      unsigned int                  reference_size           = 0;
+      static constexpr unsigned int max_reference_iterations = 40;
+      static constexpr double       reference_tolerance      = 1e-12;
+      /** Wall time of the last forming and factorising of I + S C, and of the solves with
+       * its factors since. */
+      double                        lu_time                  = 0;
+      double                        reference_time           = 0;
+      std::size_t                   n_lu                     = 0;
+      std::size_t                   n_reference_solves       = 0;
+      std::size_t                   n_reference_iterations   = 0;
 
       /** P, by active column. */
       std::vector<std::vector<std::pair<unsigned int, double>>> rows;

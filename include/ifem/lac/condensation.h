@@ -5,6 +5,8 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <ifem/lac/added_operator.h>
+
 namespace ifem
 {
   namespace lac
@@ -25,5 +27,20 @@ namespace ifem
                   const TrilinosWrappers::MPI::Vector &b,
                   const double                         factor,
                   TrilinosWrappers::MPI::Vector       &dst);
+
+    /**
+     * Collective: the rows @p P (the same on every rank, columns fluid DoFs) with their
+     * columns condensed by the homogeneous @p constraints, as add_condensed() treats a
+     * vector: a hanging node's weight goes to its masters, a Dirichlet DoF's is dropped.
+     * Then P_c v = P v for every v that satisfies the constraints, and P_c^T y is the
+     * condensed P^T y. Each rank condenses the entries of the DoFs it owns (@p owned), whose
+     * constraints it knows, and the result is gathered on every rank; each row holds its
+     * DoFs in increasing order, once each.
+     */
+    SparseRows
+    condense_rows(const SparseRows                &P,
+                  const AffineConstraints<double> &constraints,
+                  const IndexSet                  &owned,
+                  const MPI_Comm                   comm);
   } // namespace lac
 } // namespace ifem
