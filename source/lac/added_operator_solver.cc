@@ -99,7 +99,7 @@ namespace ifem
             ++statistics_.capacitance_band_solves;
           statistics_.capacitance_size = capacitance->last_system_size();
           statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
-          const auto counts                            = capacitance->point_space_counts();
+          const auto counts                            = capacitance->dense_system_counts();
           statistics_.capacitance_lu                   = counts[0];
           statistics_.capacitance_reference_solves     = counts[1];
           statistics_.capacitance_reference_iterations = counts[2];

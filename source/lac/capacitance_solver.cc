@@ -9,6 +9,9 @@
 #include <ifem/lac/condensation.h>
 #include <ifem/lac/function_operator.h>
 
+#include <cmath>
+#include <limits>
+
 namespace ifem
 {
   namespace lac
@@ -47,8 +50,37 @@ namespace ifem
       column_dofs.clear();
       G.clear();
       G.shrink_to_fit();
-      capacity       = 0;
-      reference_size = 0;
+      capacity = 0;
+      forget_reference();
+    }
+
+
+
+    bool
+    CapacitanceSolver::may_reuse() const
+    {
+      return lu_reuse == LUReuse::always ||
+             (lu_reuse == LUReuse::by_cost && reference_time < lu_time);
+    }
+
+
+
+    double
+    CapacitanceSolver::reuse_budget() const
+    {
+      return lu_reuse == LUReuse::always ? std::numeric_limits<double>::max() :
+                                           lu_time - reference_time;
+    }
+
+
+
+    void
+    CapacitanceSolver::forget_reference()
+    {
+      reference_space = Reference::none;
+      reference_size  = 0;
+      reference_index.clear();
+      g_active_columns.clear();
     }
 
 
@@ -179,6 +211,7 @@ namespace ifem
               }
             column_dofs.swap(dofs);
             ++n_compactions;
+            g_active_columns.clear(); // the columns are numbered anew
           }
       }
       {
@@ -227,12 +260,15 @@ namespace ifem
           }
       }
       const unsigned int n_active = active_columns.size();
-      if (factorisation.is_host()) // G is there
+      // (G's entries of a column do not change while J stays: copied again only when the
+      // points reach other columns)
+      if (factorisation.is_host() && active_columns != g_active_columns) // G is there
         {
           G_active.reinit(n_active, n_active);
           for (unsigned int b = 0; b < n_active; ++b)
             for (unsigned int a = 0; a < n_active; ++a)
               G_active(a, b) = g(active_columns[a], active_columns[b]);
+          g_active_columns = active_columns;
         }
       // Estimated work of the two forms (k: entries per row of P, c: of C): the point
       // space's loops for P G^T, S and S C and its LU, against the band's W, its GEMM W G
@@ -304,47 +340,16 @@ namespace ifem
                                             const std::vector<double>  &z,
                                             std::vector<double>        &b)
     {
-      const unsigned int n = rows.size();
+      const unsigned int n  = rows.size();
+      const unsigned int nb = active_dofs.size();
       // (I + S C) y = P z, b = P^T C y
       Vector<double> y(n), rhs(n);
       for (unsigned int i = 0; i < n; ++i)
         for (const auto &[c, w] : rows[i])
           rhs[i] += w * z[active_dofs[c]];
-      // The LU factors of an earlier step serve while the iterations they need have cost
-      // less in all than forming and factorising anew (the rule that minimises the cost
-      // per step when the iterations grow steadily with the solid's motion)
-      Timer clock;
-      if (reference_size == n && reference_time < lu_time && solve_with_reference(C, rhs, y))
-        reference_time += clock.wall_time();
-      else
-        {
-          clock.restart();
-          form_point_space_matrix(C);
-          factorise_capacitance("solid points'");
-          lu_time        = clock.wall_time();
-          reference_time = 0;
-          reference_size = n;
-          ++n_lu;
-          y = rhs;
-          capacitance.solve(y);
-        }
-      Vector<double> q(n);
-      C.vmult(q, y);
-      for (unsigned int i = 0; i < n; ++i)
-        for (const auto &[c, w] : rows[i])
-          b[active_dofs[c]] += w * q[i];
-    }
 
-
-
-    bool
-    CapacitanceSolver::solve_with_reference(const SparseMatrix<double> &C,
-                                            const Vector<double>       &rhs,
-                                            Vector<double>             &y)
-    {
-      const unsigned int n  = rows.size();
-      const unsigned int nb = active_dofs.size();
-      // M u = u + P G P^T C u with this solve's P, G and C, without forming M
+      // M u = u + P G P^T C u with this solve's P, G and C, without forming M; the
+      // reference: the LU factors of M at the step that last formed it
       Vector<double> cu(n), band_in(nb), band_out(nb);
       const auto     M = [&](Vector<double> &dst, const Vector<double> &src) {
         C.vmult(cu, src);
@@ -361,18 +366,108 @@ namespace ifem
             dst[i] = s;
           }
       };
-      // preconditioned by the LU factors of M at the step that formed it
       const auto reference = [&](Vector<double> &dst, const Vector<double> &src) {
         dst = src;
         capacitance.solve(dst);
       };
-      SolverControl               control(max_reference_iterations,
+      Timer clock;
+      if (reference_space == Reference::points && reference_size == n && may_reuse() &&
+          iterate_with_reference(M, reference, rhs, y, reuse_budget()))
+        reference_time += clock.wall_time();
+      else
+        {
+          clock.restart();
+          form_point_space_matrix(C);
+          factorise_capacitance("solid points'");
+          lu_time         = clock.wall_time();
+          reference_time  = 0;
+          reference_space = Reference::points;
+          reference_size  = n;
+          ++n_lu;
+          y = rhs;
+          capacitance.solve(y);
+        }
+      Vector<double> q(n);
+      C.vmult(q, y);
+      for (unsigned int i = 0; i < n; ++i)
+        for (const auto &[c, w] : rows[i])
+          b[active_dofs[c]] += w * q[i];
+    }
+
+
+
+    namespace
+    {
+      /**
+       * Stops an iteration with the earlier LU factors once it would cost more wall time
+       * than @p budget: when it has, or when the residual's mean reduction per iteration
+       * so far predicts that reaching the tolerance would (stagnation included).
+       */
+      class BudgetControl : public SolverControl
+      {
+      public:
+        BudgetControl(const unsigned int max_steps, const double tolerance, const double budget)
+          : SolverControl(max_steps, tolerance, false, false)
+          , budget(budget)
+        {
+        }
+
+        State
+        check(const unsigned int step, const double check_value) override
+        {
+          const State state = SolverControl::check(step, check_value);
+          if (state != iterate)
+            return state;
+          if (step == 0)
+            {
+              first_value = check_value;
+              return state;
+            }
+          const double elapsed = clock.wall_time();
+          bool         over    = elapsed > budget;
+          if (!over && step >= 3)
+            {
+              if (!(check_value < first_value))
+                over = true;
+              else
+                {
+                  const double rate   = std::log(check_value / first_value) / step;
+                  const double needed = std::log(tolerance() / first_value) / rate;
+                  over                = elapsed * needed / step > budget;
+                }
+            }
+          if (over)
+            lcheck = failure;
+          return lcheck;
+        }
+
+      private:
+        const double budget;
+        double       first_value = 0;
+        Timer        clock;
+      };
+    } // namespace
+
+
+
+    bool
+    CapacitanceSolver::iterate_with_reference(const DenseOperator &M,
+                                              const DenseOperator &reference,
+                                              const Vector<double> &rhs,
+                                              Vector<double>       &y,
+                                              const double          budget)
+    {
+      // (the callers' rule: the LU factors of an earlier step serve while the iterations
+      // they need have cost less in all than forming and factorising anew, which minimises
+      // the cost per step when the iterations grow steadily with the solid's motion; an
+      // iteration that would exceed what is left of that is stopped early)
+      BudgetControl               control(max_reference_iterations,
                             reference_tolerance * rhs.l2_norm(),
-                            false,
-                            false);
+                            budget);
       SolverGMRES<Vector<double>> gmres(
         control,
-        SolverGMRES<Vector<double>>::AdditionalData(max_reference_iterations + 2, true));
+        SolverGMRES<Vector<double>>::AdditionalData(reference_basis_size, true));
+      y = 0;
       try
         {
           gmres.solve(make_function_operator<Vector<double>>(M),
@@ -465,45 +560,115 @@ namespace ifem
       const unsigned int n  = rows.size();
       const unsigned int nb = active_dofs.size();
 
-      // W = P^T C P (nb x nb), row of C by row: t = (C P)(i, :) on the columns it touches
-      W.reinit(nb, nb);
-      std::vector<double>       t(nb, 0.);
-      std::vector<char>         touched(nb, 0);
-      std::vector<unsigned int> touched_list;
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          touched_list.clear();
-          for (auto it = C.begin(i); it != C.end(i); ++it)
-            for (const auto &[c, w] : rows[it->column()])
-              {
-                if (!touched[c])
-                  {
-                    touched[c] = 1;
-                    touched_list.push_back(c);
-                  }
-                t[c] += it->value() * w;
-              }
-          for (const auto &[a, w] : rows[i])
-            for (const unsigned int c : touched_list)
-              W(a, c) += w * t[c];
-          for (const unsigned int c : touched_list)
-            {
-              t[c]       = 0;
-              touched[c] = 0;
-            }
-        }
+      // W x = P^T C P x, applied by P's rows without forming W
+      Vector<double> q(n), cq(n);
+      const auto     apply_W = [&](Vector<double> &dst, const Vector<double> &src) {
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            double s = 0;
+            for (const auto &[c, w] : rows[i])
+              s += w * src[c];
+            q[i] = s;
+          }
+        C.vmult(cq, q);
+        dst = 0;
+        for (unsigned int i = 0; i < n; ++i)
+          for (const auto &[c, w] : rows[i])
+            dst[c] += w * cq[i];
+      };
       // (I + W G) u = W z_B, b = E u
-      reference_size = 0; // the point space's LU factors are overwritten
-      capacitance.reinit(nb, nb);
-      W.mmult(capacitance, G_active);
-      for (unsigned int a = 0; a < nb; ++a)
-        capacitance(a, a) += 1;
-      factorise_capacitance("fluid band's");
-      Vector<double> z_band(nb), u(nb);
+      Vector<double> z_band(nb), rhs(nb), u(nb);
       for (unsigned int a = 0; a < nb; ++a)
         z_band[a] = z[active_dofs[a]];
-      W.vmult(u, z_band);
-      capacitance.solve(u);
+      apply_W(rhs, z_band);
+
+      // The reference: the LU factors of I + W G at the step that last formed them, on the
+      // band that step reached; the DoFs reached since are left as they are (identity)
+      std::vector<unsigned int> reference_of(nb, numbers::invalid_unsigned_int);
+      unsigned int              n_missing = 0;
+      if (reference_space == Reference::band)
+        {
+          for (unsigned int a = 0; a < nb; ++a)
+            {
+              const auto it = reference_index.find(active_dofs[a]);
+              if (it != reference_index.end())
+                reference_of[a] = it->second;
+              else
+                ++n_missing;
+            }
+        }
+      Timer clock;
+      bool  solved = false;
+      if (reference_space == Reference::band && may_reuse() && 10 * n_missing <= nb)
+        {
+          Vector<double> gu(nb), t(reference_size);
+          const auto     M = [&](Vector<double> &dst, const Vector<double> &src) {
+            G_active.vmult(gu, src);
+            apply_W(dst, gu);
+            dst += src;
+          };
+          const auto reference = [&](Vector<double> &dst, const Vector<double> &src) {
+            t = 0;
+            for (unsigned int a = 0; a < nb; ++a)
+              if (reference_of[a] != numbers::invalid_unsigned_int)
+                t[reference_of[a]] = src[a];
+            capacitance.solve(t);
+            for (unsigned int a = 0; a < nb; ++a)
+              dst[a] = reference_of[a] != numbers::invalid_unsigned_int ?
+                         t[reference_of[a]] :
+                         src[a];
+          };
+          solved = iterate_with_reference(M, reference, rhs, u, reuse_budget());
+          if (solved)
+            reference_time += clock.wall_time();
+        }
+      if (!solved)
+        {
+          clock.restart();
+          // W = P^T C P (nb x nb), row of C by row: t = (C P)(i, :) on the columns it
+          // touches; then I + W G by BLAS-3
+          W.reinit(nb, nb);
+          std::vector<double>       t(nb, 0.);
+          std::vector<char>         touched(nb, 0);
+          std::vector<unsigned int> touched_list;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              touched_list.clear();
+              for (auto it = C.begin(i); it != C.end(i); ++it)
+                for (const auto &[c, w] : rows[it->column()])
+                  {
+                    if (!touched[c])
+                      {
+                        touched[c] = 1;
+                        touched_list.push_back(c);
+                      }
+                    t[c] += it->value() * w;
+                  }
+              for (const auto &[a, w] : rows[i])
+                for (const unsigned int c : touched_list)
+                  W(a, c) += w * t[c];
+              for (const unsigned int c : touched_list)
+                {
+                  t[c]       = 0;
+                  touched[c] = 0;
+                }
+            }
+          capacitance.reinit(nb, nb);
+          W.mmult(capacitance, G_active);
+          for (unsigned int a = 0; a < nb; ++a)
+            capacitance(a, a) += 1;
+          factorise_capacitance("fluid band's");
+          lu_time         = clock.wall_time();
+          reference_time  = 0;
+          reference_space = Reference::band;
+          reference_size  = nb;
+          reference_index.clear();
+          for (unsigned int a = 0; a < nb; ++a)
+            reference_index.emplace(active_dofs[a], a);
+          ++n_lu;
+          u = rhs;
+          capacitance.solve(u);
+        }
       for (unsigned int a = 0; a < nb; ++a)
         b[active_dofs[a]] = u[a];
     }

@@ -7,3 +7,10 @@
 # regression), a singular matrix's error; the same output on 2 ranks
 ifem_add_unit_test(NAME mumps_factorisation ABS 1e-12 REL 1e-9 DEBUG)
 ifem_add_unit_test(NAME mumps_factorisation NPROC 2 ABS 1e-12 REL 1e-9)
+
+# --- lac: the capacitance solver against a direct solve of the assembled J + P^T C P over
+# 20 steps of a moving, stiff added operator, in either space, with the dense LU reused and
+# not (the difference printed with one digit, ABS 1e-9 asserts it below 1e-9; the counts of
+# LU factorisations and the band's size are regression values); the same output on 2 ranks
+ifem_add_unit_test(NAME capacitance_solver ABS 1e-9 REL 1e-9)
+ifem_add_unit_test(NAME capacitance_solver NPROC 2 ABS 1e-9 REL 1e-9)

@@ -14,6 +14,7 @@
 
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -54,7 +55,9 @@ namespace ifem
      *   (I + W G) u = W z_B,  x = z - J^{-1} E u,
      *
      * a dense system of size |B|, which depends on the region the solid covers but not on
-     * its refinement or degree. Both forms use only the DoFs the points reach in this
+     * its refinement or degree; its LU factors are reused in the same way (an earlier
+     * step's band mapped onto this one's by DoF, DoFs reached since left to the identity),
+     * and W is applied through P and C without being formed. Both forms use only the DoFs the points reach in this
      * solve (the band computed so far also holds those of where the solid has been). solve()
      * takes the smaller of the two by an estimate of their flops (CapacitanceSpace::automatic),
      * or the one it is told.
@@ -72,6 +75,20 @@ namespace ifem
       using VectorType = TrilinosWrappers::MPI::Vector;
 
       /**
+       * When the LU factors of an earlier step's dense system precondition this step's:
+       * by_cost (the default), while the iterations since have cost less wall time than
+       * forming and factorising it did; always, while the iteration converges (the tests'
+       * choice: the same sequence of factorisations on every run and machine); never, a
+       * new LU every solve (the answer then does not depend on timings at all).
+       */
+      enum class LUReuse
+      {
+        by_cost,
+        always,
+        never
+      };
+
+      /**
        * @p constraints: the fluid's homogeneous constraints. The objects must outlive this
        * one.
        */
@@ -85,6 +102,13 @@ namespace ifem
        */
       void
       factorise(const TrilinosWrappers::SparseMatrix &J);
+
+      /** Sets when an earlier step's LU factors are reused (by_cost unless set). */
+      void
+      set_lu_reuse(const LUReuse reuse)
+      {
+        lu_reuse = reuse;
+      }
 
       /** True after factorise(), false after clear(). */
       bool
@@ -143,12 +167,12 @@ namespace ifem
       }
 
       /**
-       * How the point space's capacitance systems were solved since made: the LU
-       * factorisations of I + S C formed, the solves by GMRES preconditioned with the last
-       * such factorisation (see solve_with_reference()), and their iterations.
+       * How the dense capacitance systems (either space) were solved since made: the LU
+       * factorisations formed, the solves by GMRES preconditioned with the last such
+       * factorisation (see iterate_with_reference()), and their iterations.
        */
       std::array<std::size_t, 3>
-      point_space_counts() const
+      dense_system_counts() const
       {
         return {{n_lu, n_reference_solves, n_reference_iterations}};
       }
@@ -169,20 +193,27 @@ namespace ifem
       void
       form_point_space_matrix(const SparseMatrix<double> &C);
 
+      /** A dense system's operator or its preconditioner, dst = A src. */
+      using DenseOperator = std::function<void(Vector<double> &, const Vector<double> &)>;
+
       /**
-       * Solves (I + S C) y = rhs with this solve's P, G and C, without forming the matrix:
-       * GMRES (to a relative residual of reference_tolerance) preconditioned by the LU
-       * factors of I + S C at the step that last formed it, which stay a close
-       * approximation while the solid moves little (a few iterations of O(n^2) work each,
-       * against the O(n^3) of a new LU). False if it does not converge within
-       * max_reference_iterations (the caller then forms and factorises the matrix).
+       * Solves M y = rhs by GMRES (to a relative residual of reference_tolerance)
+       * preconditioned by @p reference, which applies the LU factors of the capacitance
+       * matrix of the step that last formed one: they stay a close approximation while the
+       * solid moves little (iterations of O(n^2) work each, against the O(n^3) of a new
+       * LU). False (the caller then forms and factorises the matrix) if it would take more
+       * than @p budget seconds of wall time, as predicted from the residual's reduction so
+       * far, or more than max_reference_iterations.
        */
       bool
-      solve_with_reference(const SparseMatrix<double> &C,
-                           const Vector<double>       &rhs,
-                           Vector<double>             &y);
+      iterate_with_reference(const DenseOperator  &M,
+                             const DenseOperator  &reference,
+                             const Vector<double> &rhs,
+                             Vector<double>       &y,
+                             const double          budget);
 
-      /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band). */
+      /** b = E u with (I + W G) u = W z_B (W = P^T C P on the band); the LU factors of an
+       * earlier step's I + W G reused as in the point space, their band mapped by DoF. */
       void
       solve_in_band_space(const SparseMatrix<double> &C,
                           const std::vector<double>  &z,
@@ -226,9 +257,34 @@ namespace ifem
       FullMatrix<double>       TT;
       LAPACKFullMatrix<double> S, W, capacitance;
 
-      /** The size of the point-space LU factors in @p capacitance (0: none). */
-      unsigned int                  reference_size           = 0;
-      static constexpr unsigned int max_reference_iterations = 40;
+      /** Whether this solve may try the LU factors kept (by lu_reuse and the costs). */
+      bool
+      may_reuse() const;
+
+      /** The wall time an iteration with them may take before it is given up. */
+      double
+      reuse_budget() const;
+
+      /** Forgets the LU factors kept for reuse (J, and so G, changed). */
+      void
+      forget_reference();
+
+      /** Which capacitance matrix's LU factors @p capacitance holds, for reuse. */
+      enum class Reference
+      {
+        none,
+        points,
+        band
+      };
+      LUReuse      lu_reuse        = LUReuse::by_cost;
+      Reference    reference_space = Reference::none;
+      unsigned int reference_size  = 0; ///< their size
+      /** For the band: the active index of each of its DoFs at that step. */
+      std::unordered_map<types::global_dof_index, unsigned int> reference_index;
+      /** The band columns G_active holds (empty: none). */
+      std::vector<unsigned int>                                 g_active_columns;
+      static constexpr unsigned int max_reference_iterations = 400;
+      static constexpr unsigned int reference_basis_size     = 100; ///< GMRES's restart
       static constexpr double       reference_tolerance      = 1e-12;
       /** Wall time of the last forming and factorising of I + S C, and of the solves with
        * its factors since. */
