@@ -32,3 +32,11 @@ endfunction()
 # Matthies' values; the expected output's numbers are this program's (a regression, to
 # 1e-6 relative: the direct solver's round-off is 1e-12).
 ifem_add_tutorial_step(NAME step-1 ABS 1e-9 REL 1e-6)
+
+# step-2: the Lagrangian solid alone on Turek-Hron CSM1, the tip displacement on three
+# meshes against the reference, and Eq. 23a's nodal force at the equilibrium: zero at the
+# free nodes (printed with one digit; ABS 1e-9 asserts it below 1e-9 of the weight: Newton's
+# tolerance is 1e-10) and the weight at the clamp (a conservation identity, to 1e-6). The
+# displacements are this program's (a regression, 1e-6 relative; their errors against the
+# reference are printed).
+ifem_add_tutorial_step(NAME step-2 ABS 1e-9 REL 1e-6)
