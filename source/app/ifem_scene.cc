@@ -697,7 +697,7 @@ namespace ifem
                 << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size
-                << "; in the solid points' space " << stats.capacitance_lu
+                << "; their dense systems: " << stats.capacitance_lu
                 << " LU factorisations, " << stats.capacitance_reference_solves
                 << " solves preconditioned by an earlier one, "
                 << double(stats.capacitance_reference_iterations) /

@@ -451,8 +451,8 @@ namespace ifem
 
 
     bool
-    CapacitanceSolver::iterate_with_reference(const DenseOperator &M,
-                                              const DenseOperator &reference,
+    CapacitanceSolver::iterate_with_reference(const DenseOperator  &M,
+                                              const DenseOperator  &reference,
                                               const Vector<double> &rhs,
                                               Vector<double>       &y,
                                               const double          budget)
@@ -465,8 +465,7 @@ namespace ifem
                             reference_tolerance * rhs.l2_norm(),
                             budget);
       SolverGMRES<Vector<double>> gmres(
-        control,
-        SolverGMRES<Vector<double>>::AdditionalData(reference_basis_size, true));
+        control, SolverGMRES<Vector<double>>::AdditionalData(reference_basis_size, true));
       y = 0;
       try
         {
@@ -614,9 +613,8 @@ namespace ifem
                 t[reference_of[a]] = src[a];
             capacitance.solve(t);
             for (unsigned int a = 0; a < nb; ++a)
-              dst[a] = reference_of[a] != numbers::invalid_unsigned_int ?
-                         t[reference_of[a]] :
-                         src[a];
+              dst[a] =
+                reference_of[a] != numbers::invalid_unsigned_int ? t[reference_of[a]] : src[a];
           };
           solved = iterate_with_reference(M, reference, rhs, u, reuse_budget());
           if (solved)

@@ -233,6 +233,37 @@ namespace ifem
     {
       Assert(is_factorised(), ExcInternalError());
       Assert(columns.size() == rows.size(), ExcInternalError());
+      // On several ranks MUMPS's pruned solve for selected entries is slow (measured on
+      // the paper's leaflet: 13.7 s on 2 ranks against 0.19 s on one, for the same
+      // entries): there the columns come from back-substitutions with unit vectors,
+      // a block of them per solve
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        {
+          const unsigned int n_columns =
+            Utilities::MPI::broadcast(comm, host ? columns.size() : std::size_t(0), 0);
+          entries.assign(columns.size(), {});
+          constexpr unsigned int block = 64;
+          std::vector<double>    rhs;
+          for (unsigned int first = 0; first < n_columns; first += block)
+            {
+              const unsigned int b = std::min(block, n_columns - first);
+              if (host)
+                {
+                  rhs.assign(std::size_t(n) * b, 0.);
+                  for (unsigned int k = 0; k < b; ++k)
+                    rhs[std::size_t(k) * n + columns[first + k]] = 1;
+                }
+              solve_on_host(rhs, b, false);
+              for (unsigned int k = 0; host && k < b; ++k)
+                {
+                  auto &e = entries[first + k];
+                  e.resize(rows[first + k].size());
+                  for (unsigned int r = 0; r < e.size(); ++r)
+                    e[r] = rhs[std::size_t(k) * n + rows[first + k][r]];
+                }
+            }
+          return;
+        }
       // the requested pattern by column of A^{-1}, as MUMPS takes it (every column 1 ... n
       // listed, most of them empty)
       std::vector<int>    pointers, indices;

@@ -122,15 +122,15 @@ namespace
 
     /** J + P^T C P, the rows @p owned, for the direct solve. */
     void
-    assemble_sum(TrilinosWrappers::SparseMatrix &A, const IndexSet &owned, const MPI_Comm comm)
-      const
+    assemble_sum(TrilinosWrappers::SparseMatrix &A,
+                 const IndexSet                 &owned,
+                 const MPI_Comm                  comm) const
     {
       std::map<std::pair<unsigned int, unsigned int>, double> L;
       for (unsigned int p = 0; p < n_points; ++p)
         for (auto it = C.begin(p); it != C.end(p); ++it)
           for (std::size_t a = P.offsets[p]; a < P.offsets[p + 1]; ++a)
-            for (std::size_t b = P.offsets[it->column()]; b < P.offsets[it->column() + 1];
-                 ++b)
+            for (std::size_t b = P.offsets[it->column()]; b < P.offsets[it->column() + 1]; ++b)
               L[{P.columns[a], P.columns[b]}] += P.values[a] * it->value() * P.values[b];
       TrilinosWrappers::SparsityPattern sp(owned, comm);
       for (const auto i : owned)
@@ -185,10 +185,10 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
-  ConditionalOStream out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
-  const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
-  const unsigned int rank  = Utilities::MPI::this_mpi_process(comm);
-  IndexSet           owned(N);
+  ConditionalOStream               out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
+  const unsigned int               ranks = Utilities::MPI::n_mpi_processes(comm);
+  const unsigned int               rank  = Utilities::MPI::this_mpi_process(comm);
+  IndexSet                         owned(N);
   owned.add_range(N * rank / ranks, N * (rank + 1) / ranks);
 
   TrilinosWrappers::SparseMatrix J;
@@ -211,9 +211,10 @@ main(int argc, char **argv)
 
   out << "CapacitanceSolver against a direct solve of J + P^T C P (40 x 40 grid, 30 points, "
          "20 steps)\n";
-  for (const auto space : {lac::CapacitanceSpace::solid_points, lac::CapacitanceSpace::fluid_band})
-    for (const auto reuse : {lac::CapacitanceSolver::LUReuse::always,
-                             lac::CapacitanceSolver::LUReuse::never})
+  for (const auto space :
+       {lac::CapacitanceSpace::solid_points, lac::CapacitanceSpace::fluid_band})
+    for (const auto reuse :
+         {lac::CapacitanceSolver::LUReuse::always, lac::CapacitanceSolver::LUReuse::never})
       {
         lac::CapacitanceSolver solver(constraints, timer);
         solver.set_lu_reuse(reuse);
@@ -240,9 +241,8 @@ main(int argc, char **argv)
         out << (space == lac::CapacitanceSpace::solid_points ? "points" : "band  ")
             << (reuse == lac::CapacitanceSolver::LUReuse::always ? ", LU reused always: " :
                                                                    ", LU reused never:  ")
-            << "largest relative difference " << one_digit(difference) << ", "
-            << counts[0] << " LU factorisations, " << counts[1]
-            << " solves with earlier factors; band " << solver.band_size() << " DoFs ("
-            << solver.n_columns() << " computed)\n";
+            << "largest relative difference " << one_digit(difference) << ", " << counts[0]
+            << " LU factorisations, " << counts[1] << " solves with earlier factors; band "
+            << solver.band_size() << " DoFs (" << solver.n_columns() << " computed)\n";
       }
 }

@@ -9,7 +9,8 @@
 // - selected entries of A^{-1} (a block of 30 columns on 40 rows, as the capacitance
 //   solver asks for them) against the same entries of solves with unit vectors (below
 //   1e-12), and the block's sum of entries as a regression value (10 digits, the same on 1
-//   and 2 ranks);
+//   and 2 ranks; on 1 rank the entries are MUMPS's pruned selected-inverse solve, on 2 the
+//   blocked unit-vector solves inverse_entries() uses there);
 // - the symmetric stencil (no convection) is detected and factorised as L D L^T, with fewer
 //   factor entries, its solve's residual and entries of its inverse checked the same way;
 // - a singular matrix (a zero row) stops with MUMPS's error named.

@@ -54,8 +54,8 @@ namespace ifem
         unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
         unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
-        /** Point space: LU factorisations of I + S C, solves by GMRES preconditioned with
-         * an earlier one, and their iterations. */
+        /** The dense capacitance systems (either space): LU factorisations, solves by
+         * GMRES preconditioned with an earlier one, and their iterations. */
         std::size_t capacitance_lu                   = 0;
         std::size_t capacitance_reference_solves     = 0;
         std::size_t capacitance_reference_iterations = 0;

@@ -57,10 +57,10 @@ namespace ifem
      * a dense system of size |B|, which depends on the region the solid covers but not on
      * its refinement or degree; its LU factors are reused in the same way (an earlier
      * step's band mapped onto this one's by DoF, DoFs reached since left to the identity),
-     * and W is applied through P and C without being formed. Both forms use only the DoFs the points reach in this
-     * solve (the band computed so far also holds those of where the solid has been). solve()
-     * takes the smaller of the two by an estimate of their flops (CapacitanceSpace::automatic),
-     * or the one it is told.
+     * and W is applied through P and C without being formed. Both forms use only the DoFs the
+     * points reach in this solve (the band computed so far also holds those of where the solid
+     * has been). solve() takes the smaller of the two by an estimate of their flops
+     * (CapacitanceSpace::automatic), or the one it is told.
      *
      * P's columns are condensed with the fluid's homogeneous constraints (a hanging node's
      * weight goes to its masters, Dirichlet DoFs drop out), so that x is the solution of
@@ -282,17 +282,17 @@ namespace ifem
       /** For the band: the active index of each of its DoFs at that step. */
       std::unordered_map<types::global_dof_index, unsigned int> reference_index;
       /** The band columns G_active holds (empty: none). */
-      std::vector<unsigned int>                                 g_active_columns;
+      std::vector<unsigned int>     g_active_columns;
       static constexpr unsigned int max_reference_iterations = 400;
       static constexpr unsigned int reference_basis_size     = 100; ///< GMRES's restart
       static constexpr double       reference_tolerance      = 1e-12;
       /** Wall time of the last forming and factorising of I + S C, and of the solves with
        * its factors since. */
-      double                        lu_time                  = 0;
-      double                        reference_time           = 0;
-      std::size_t                   n_lu                     = 0;
-      std::size_t                   n_reference_solves       = 0;
-      std::size_t                   n_reference_iterations   = 0;
+      double      lu_time                = 0;
+      double      reference_time         = 0;
+      std::size_t n_lu                   = 0;
+      std::size_t n_reference_solves     = 0;
+      std::size_t n_reference_iterations = 0;
 
       /** P, by active column. */
       std::vector<std::vector<std::pair<unsigned int, double>>> rows;
