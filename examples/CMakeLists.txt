@@ -1,21 +1,26 @@
 # The tutorial steps: examples/step-N/step-N.cc, each a program against the library (not
 # the `ifem` scene runner), with its parameter file step-N.prm and its documentation in
-# step-N/doc/ (intro.dox, results.dox). Each runs in ctest (label `tutorial`) in a fresh
-# directory holding its .prm, and what it prints is compared with step-N.output by numdiff
-# with the tolerances registered below (tests/run_prm_test.cmake).
+# step-N/doc/ (intro.dox, results.dox); a step that needs no parameters has no .prm. Each
+# runs in ctest (label `tutorial`) in a fresh directory holding its .prm, and what it
+# prints is compared with step-N.output by numdiff with the tolerances registered below
+# (tests/run_prm_test.cmake).
 #
 #   ifem_add_tutorial_step(NAME step-N ABS a REL r)
 
 function(ifem_add_tutorial_step)
   cmake_parse_arguments(T "" "NAME;ABS;REL" "" ${ARGN})
   set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME})
+  set(_inputs "")
+  if(EXISTS ${_dir}/${T_NAME}.prm) # a step without parameters has none
+    set(_inputs ${_dir}/${T_NAME}.prm)
+  endif()
   add_executable(${T_NAME} ${_dir}/${T_NAME}.cc)
   target_link_libraries(${T_NAME} ifem_lib)
   deal_ii_setup_target(${T_NAME})
   add_test(NAME tutorial_${T_NAME}
     COMMAND ${CMAKE_COMMAND}
       -DIFEM=$<TARGET_FILE:${T_NAME}>
-      -DINPUTS=${_dir}/${T_NAME}.prm
+      -DINPUTS=${_inputs}
       -DEXPECTED=${_dir}/${T_NAME}.output
       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/tutorial_${T_NAME}
       -DNPROC=0
@@ -40,3 +45,11 @@ ifem_add_tutorial_step(NAME step-1 ABS 1e-9 REL 1e-6)
 # displacements are this program's (a regression, 1e-6 relative; their errors against the
 # reference are printed).
 ifem_add_tutorial_step(NAME step-2 ABS 1e-9 REL 1e-6)
+
+# step-3: the kernels (RKPM, Peskin, FE) between a disk's 337 points and a uniform and a
+# distorted 16 x 16 fluid mesh: reproduction of constants and linear fields, the transposes
+# (power) and the momentum of the spread force, all printed with one digit (ABS 1e-11
+# asserts each below 1e-11: the FE kernel's inversion of the mapping on a distorted cell is
+# good to about 1e-12), and the interpolation error of a smooth field (a regression,
+# 1e-6 relative) and the support's size; Peskin refused on the distorted mesh.
+ifem_add_tutorial_step(NAME step-3 ABS 1e-11 REL 1e-6)
