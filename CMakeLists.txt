@@ -83,3 +83,16 @@ option(IFEM_EXAMPLES "Build the tutorial steps in examples/ and run them in ctes
 if(IFEM_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# The API reference and the tutorial pages: `make doc` (doxygen, from Debian; installed by
+# `contrib/install-dependencies.sh --doc`), HTML in build/doc/html/index.html.
+find_package(Doxygen QUIET)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(DOXYGEN_FOUND AND Python3_FOUND)
+  add_subdirectory(doc/doxygen)
+else()
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E echo
+      "doc: doxygen (and python3) not found; run contrib/install-dependencies.sh --doc and cmake again"
+    COMMAND ${CMAKE_COMMAND} -E false)
+endif()

@@ -3,7 +3,8 @@
 # Idempotent: a second run does nothing but check. Run as root (or with sudo).
 # With --bench also matplotlib (the bench scripts' smoke tests of the test suite draw
 # their figures); with --plots also VTK's Python module for the field pictures (run the
-# figure scripts with /usr/bin/python3).
+# figure scripts with /usr/bin/python3); with --doc also doxygen (the `doc` target: the
+# API reference and the tutorial pages).
 set -euo pipefail
 
 packages=(
@@ -27,6 +28,9 @@ if [ "${1:-}" = "--bench" ]; then
 fi
 if [ "${1:-}" = "--plots" ]; then
   packages+=(python3-matplotlib python3-vtk9)
+fi
+if [ "${1:-}" = "--doc" ]; then
+  packages+=(doxygen)
 fi
 
 missing=()

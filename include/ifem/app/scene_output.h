@@ -43,7 +43,7 @@ namespace ifem
                   const bool             active = true);
 
       /**
-       * Adds the series <directory>/<name>.pvd (or .xdmf with Output/XDMF output, unless
+       * Adds the series `DIRECTORY/NAME.pvd` (or .xdmf with Output/XDMF output, unless
        * @p vtu_only: particles); returns its index. @p listed: whether the series is one of
        * the scene's fields for the messages (Output/Fields).
        */
@@ -100,7 +100,7 @@ namespace ifem
             const double        t);
 
       /**
-       * A CSV table <directory>/<file> with @p columns, written by rank 0 when the scene is
+       * A CSV table `DIRECTORY/FILE` with @p columns, written by rank 0 when the scene is
        * active and @p enabled; after a restart at @p resume_after its earlier rows are kept.
        */
       std::unique_ptr<io::CSVTable>
@@ -109,7 +109,7 @@ namespace ifem
                  const bool                      enabled = true,
                  const double resume_after = std::numeric_limits<double>::quiet_NaN()) const;
 
-      /** <directory>/checkpoint.bin */
+      /** `DIRECTORY/checkpoint.bin` */
       std::string
       checkpoint_file() const;
 

@@ -45,7 +45,7 @@ namespace ifem
       bool                  xdmf_output = false; ///< XDMF + HDF5 instead of VTU (not particles)
 
       unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
-      bool         resume              = false; ///< from <output directory>/checkpoint.bin
+      bool         resume              = false; ///< from `OUTPUT_DIRECTORY/checkpoint.bin`
 
       double agreement_timeout = 60; ///< seconds a failed rank waits for the others
       StepAgreement::FaultInjection fault_injection; ///< for tests of the failure path

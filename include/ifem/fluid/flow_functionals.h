@@ -52,7 +52,7 @@ namespace ifem
         return force_ids.empty() && points.empty();
       }
 
-      /** Column names: cD_<id>, cL_<id>, p_<i>, dp. */
+      /** Column names: `cD_ID`, `cL_ID`, `p_I`, `dp`. */
       std::vector<std::string>
       columns() const;
 

@@ -20,7 +20,7 @@ namespace ifem
      * every rank. The solver and the scene decide what goes in (solution vectors, the
      * solid's state, the output series' records); this class only stores and moves them.
      *
-     * write() lets rank 0 write the file to "<name>.new" and then rename it to <name>: the
+     * write() lets rank 0 write the file to `NAME.new` and then rename it to `NAME`: the
      * rename replaces the previous checkpoint at once, so a run that dies while writing
      * leaves the previous checkpoint intact. read() reads it on rank 0 and broadcasts it.
      */
