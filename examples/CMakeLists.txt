@@ -53,3 +53,21 @@ ifem_add_tutorial_step(NAME step-2 ABS 1e-9 REL 1e-6)
 # good to about 1e-12), and the interpolation error of a smooth field (a regression,
 # 1e-6 relative) and the support's size; Peskin refused on the distorted mesh.
 ifem_add_tutorial_step(NAME step-3 ABS 1e-11 REL 1e-6)
+
+# step-4: the IFEM loop of Eqs. 23a-f written out, the falling disk in creeping flow. What
+# it prints is the terminal velocity and its error against Eq. 24 (theory, computed from
+# the scene's numbers), for the RKPM and the FE kernel on the coarsest mesh. These are
+# first-order interface errors of -15 % and -10 % (the results page has their convergence):
+# the velocities are this program's (a regression, 1e-6 relative: the direct solver's
+# round-off), and the same to 1e-6 as the `ifem` runner's on
+# prm/falling_disk_stokes_uniform.prm at the same time step (the results page).
+ifem_add_tutorial_step(NAME step-4 ABS 1e-9 REL 1e-6)
+
+# step-5: the explicit coupling's limits and the semi-implicit coupling on OpenIFEM's
+# leaflet. The explicit runs' outcomes (the step a run stops in, with the library's
+# message) are what the printed sign-flip eigenvalues predict (above 1: stopped; the BDF2
+# run's slow growth is the start-up report's note); the eigenvalues, speeds and tip
+# positions are a regression (1e-6 relative). The semi-implicit run's power identity is
+# printed with one digit: ABS 1e-9 asserts it below 1e-9 (measured 1e-13 ... 1e-12, which
+# changes between runs with the capacitance solver's timed choices).
+ifem_add_tutorial_step(NAME step-5 ABS 1e-9 REL 1e-6)
