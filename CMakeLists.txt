@@ -38,8 +38,10 @@ if(NOT MUMPS_INCLUDE_DIR OR NOT MUMPS_LIBRARY)
   message(FATAL_ERROR "ifem needs MUMPS (dmumps_c.h and libdmumps; Debian: libmumps-dev)")
 endif()
 
-# The application (source/app/): the command line, the scene file, the scenes.
+# The application (source/app/): the command line, the scene file, the scenes; all but
+# main() are the scene runner's library, which tutorial step-6 uses too.
 file(GLOB IFEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/app/*.cc)
+list(REMOVE_ITEM IFEM_APP_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 
 # The library (the method's modules); its file is libifem.so, its target name differs from
 # the application's.
@@ -50,9 +52,12 @@ target_include_directories(ifem_lib PRIVATE ${MUMPS_INCLUDE_DIR})
 target_link_libraries(ifem_lib ${MUMPS_LIBRARY})
 deal_ii_setup_target(ifem_lib)
 
-# The application: `ifem scene.prm`.
-add_executable(ifem ${IFEM_APP_SOURCES})
-target_link_libraries(ifem ifem_lib)
+# The scene runner (libifem_app.so) and the application on it: `ifem scene.prm`.
+add_library(ifem_app SHARED ${IFEM_APP_SOURCES})
+target_link_libraries(ifem_app ifem_lib)
+deal_ii_setup_target(ifem_app)
+add_executable(ifem ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+target_link_libraries(ifem ifem_app)
 deal_ii_setup_target(ifem)
 
 # Benchmark programs (contrib/bench/*.cc), run by the scripts next to them.
@@ -70,7 +75,7 @@ if(IFEM_DEBUG_TESTS)
   target_include_directories(ifem_lib_debug PRIVATE ${MUMPS_INCLUDE_DIR})
   target_link_libraries(ifem_lib_debug ${MUMPS_LIBRARY})
   deal_ii_setup_target(ifem_lib_debug DEBUG)
-  add_executable(ifem_debug ${IFEM_APP_SOURCES})
+  add_executable(ifem_debug ${IFEM_APP_SOURCES} ${CMAKE_SOURCE_DIR}/source/app/main.cc)
   target_link_libraries(ifem_debug ifem_lib_debug)
   deal_ii_setup_target(ifem_debug DEBUG)
 endif()

@@ -5,17 +5,20 @@
 # prints is compared with step-N.output by numdiff with the tolerances registered below
 # (tests/run_prm_test.cmake).
 #
-#   ifem_add_tutorial_step(NAME step-N ABS a REL r)
+#   ifem_add_tutorial_step(NAME step-N ABS a REL r [LIBRARY ifem_app])
 
 function(ifem_add_tutorial_step)
-  cmake_parse_arguments(T "" "NAME;ABS;REL" "" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;ABS;REL;LIBRARY" "" ${ARGN})
+  if(NOT T_LIBRARY) # the method's library; LIBRARY ifem_app for the scene runner's
+    set(T_LIBRARY ifem_lib)
+  endif()
   set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/${T_NAME})
   set(_inputs "")
   if(EXISTS ${_dir}/${T_NAME}.prm) # a step without parameters has none
     set(_inputs ${_dir}/${T_NAME}.prm)
   endif()
   add_executable(${T_NAME} ${_dir}/${T_NAME}.cc)
-  target_link_libraries(${T_NAME} ifem_lib)
+  target_link_libraries(${T_NAME} ${T_LIBRARY})
   deal_ii_setup_target(${T_NAME})
   add_test(NAME tutorial_${T_NAME}
     COMMAND ${CMAKE_COMMAND}
@@ -71,3 +74,6 @@ ifem_add_tutorial_step(NAME step-4 ABS 1e-9 REL 1e-6)
 # printed with one digit: ABS 1e-9 asserts it below 1e-9 (measured 1e-13 ... 1e-12, which
 # changes between runs with the capacitance solver's timed choices).
 ifem_add_tutorial_step(NAME step-5 ABS 1e-9 REL 1e-6)
+
+# step-6: the scene runner's classes on eight variations of the stability study's scene.
+ifem_add_tutorial_step(NAME step-6 ABS 1e-9 REL 1e-6 LIBRARY ifem_app)
