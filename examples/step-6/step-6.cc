@@ -133,6 +133,104 @@ namespace Step6
     return prm;
   }
 
+  // @sect3{The picture}
+  //
+  // The scene writes the solid's quantities of interest as a CSV series into the case's
+  // directory (time, centroid, centroid velocity, area). For the long runs (to t >= 1), the
+  // picture shows the centroid's path in the cavity and the area's relative change over
+  // time (`step-6-soft-disks.svg`).
+  struct Series
+  {
+    std::string         label;
+    std::vector<double> t, x, y, area;
+  };
+
+  Series
+  read_series(const std::string &directory, const std::string &label)
+  {
+    Series        series{label, {}, {}, {}, {}};
+    std::ifstream csv(directory + "/solid_quantities.csv");
+    std::string   line;
+    std::getline(csv, line); // the header: time, centroid_x, centroid_y, vx, vy, area
+    while (std::getline(csv, line))
+      {
+        std::vector<double> row;
+        for (const std::string &field : Utilities::split_string_list(line, ','))
+          row.push_back(Utilities::string_to_double(field));
+        if (row.size() < 6)
+          continue;
+        series.t.push_back(row[0]);
+        series.x.push_back(row[1]);
+        series.y.push_back(row[2]);
+        series.area.push_back(row[5]);
+      }
+    return series;
+  }
+
+  void
+  write_picture(const std::vector<Series> &runs)
+  {
+    const double  size = 300, gap = 70, margin = 45;
+    std::ofstream svg("step-6-soft-disks.svg");
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * size + gap + 2 * margin
+        << "\" height=\"" << size + 2 * margin + 40
+        << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
+        << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    // left: the cavity, the lid on top, the centroid paths
+    const auto px = [&](const double x) { return margin + size * x; };
+    const auto py = [&](const double y) { return margin + size * (1 - y); };
+    svg << "<rect x=\"" << px(0) << "\" y=\"" << py(1) << "\" width=\"" << size
+        << "\" height=\"" << size << "\" fill=\"none\" stroke=\"black\"/>\n"
+        << "<text x=\"" << px(0.35) << "\" y=\"" << py(1) - 8 << "\">lid, speed 1</text>\n"
+        << "<circle cx=\"" << px(0.5) << "\" cy=\"" << py(0.5) << "\" r=\"" << 0.2 * size
+        << "\" fill=\"none\" stroke=\"#999999\" stroke-dasharray=\"4 3\"/>\n"
+        << "<text x=\"" << px(0) << "\" y=\"" << py(0) + 20
+        << "\">the centroid's path (grey: the disk at t = 0)</text>\n";
+    // right: the area's relative change
+    double change_max = 0, t_max = 0;
+    for (const Series &s : runs)
+      for (unsigned int i = 0; i < s.t.size(); ++i)
+        {
+          change_max = std::max(change_max, std::abs(s.area[i] / s.area[0] - 1));
+          t_max      = std::max(t_max, s.t[i]);
+        }
+    change_max      = std::ceil(change_max * 50) / 50; // to the next 2 %
+    const double x0 = 2 * margin + size + gap - margin;
+    const auto   qx = [&](const double t) { return x0 + size * t / t_max; };
+    const auto   qy = [&](const double c) { return margin + size * (1 - c / change_max) / 2; };
+    svg << "<rect x=\"" << x0 << "\" y=\"" << margin << "\" width=\"" << size << "\" height=\""
+        << size << "\" fill=\"none\" stroke=\"black\"/>\n"
+        << "<line x1=\"" << x0 << "\" y1=\"" << qy(0) << "\" x2=\"" << x0 + size << "\" y2=\""
+        << qy(0) << "\" stroke=\"#999999\"/>\n";
+    for (const double c : {-change_max, 0., change_max})
+      svg << "<text x=\"" << x0 - 42 << "\" y=\"" << qy(c) + 4 << "\">" << std::showpos
+          << 100 * c << std::noshowpos << " %</text>\n";
+    for (unsigned int i = 0; i <= 4; ++i)
+      svg << "<text x=\"" << qx(t_max * i / 4) - 6 << "\" y=\"" << margin + size + 16 << "\">"
+          << t_max * i / 4 << "</text>\n";
+    svg << "<text x=\"" << x0 << "\" y=\"" << margin + size + 36
+        << "\">the area's change against t</text>\n";
+
+    const char *colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e"};
+    for (unsigned int r = 0; r < runs.size(); ++r)
+      {
+        const Series &s = runs[r];
+        svg << "<polyline fill=\"none\" stroke=\"" << colours[r % 4]
+            << "\" stroke-width=\"1.5\" points=\"";
+        for (unsigned int i = 0; i < s.t.size(); ++i)
+          svg << px(s.x[i]) << ',' << py(s.y[i]) << ' ';
+        svg << "\"/>\n<polyline fill=\"none\" stroke=\"" << colours[r % 4]
+            << "\" stroke-width=\"1.5\" points=\"";
+        for (unsigned int i = 0; i < s.t.size(); ++i)
+          svg << qx(s.t[i]) << ',' << qy(s.area[i] / s.area[0] - 1) << ' ';
+        svg << "\"/>\n<text x=\"" << x0 + 10 << "\" y=\"" << margin + 20 + 18 * r
+            << "\" fill=\"" << colours[r % 4] << "\">" << s.label << "</text>\n";
+      }
+    svg << "</svg>\n";
+  }
+
+
+
   // @sect3{Running a case}
   //
   // The scene prints its start-up report and progress lines to std::cout; the program
@@ -140,7 +238,7 @@ namespace Step6
   // explicit coupling's bound, the sign-flip eigenvalue and its parts, the notes and
   // warnings, the coupling scheme) and the last state it printed (the summary at the end,
   // or the last progress line before a stop), then says how the run ended.
-  void
+  Series
   run_case(const std::string &prm_file, const Case &c, const unsigned int number)
   {
     std::cout << "case " << number << ": " << c.title << "\n";
@@ -193,6 +291,9 @@ namespace Step6
                line.find("area change") != std::string::npos)
         last_state = line;
     std::cout << last_state << "\n  " << outcome << "\n\n";
+    return read_series(directory,
+                       "case " + std::to_string(number) + ": " +
+                         c.title.substr(0, c.title.find(',')));
   }
 } // namespace Step6
 
@@ -208,10 +309,16 @@ main(int argc, char *argv[])
       Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       AssertThrow(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1,
                   ExcMessage("step-6 runs on one MPI rank (it captures std::cout)"));
-      const std::string prm_file = argc > 1 ? argv[1] : "step-6.prm";
-      const auto        cases    = Step6::cases();
+      const std::string          prm_file = argc > 1 ? argv[1] : "step-6.prm";
+      const auto                 cases    = Step6::cases();
+      std::vector<Step6::Series> long_runs;
       for (unsigned int i = 0; i < cases.size(); ++i)
-        Step6::run_case(prm_file, cases[i], i + 1);
+        {
+          const Step6::Series series = Step6::run_case(prm_file, cases[i], i + 1);
+          if (!series.t.empty() && series.t.back() >= 1)
+            long_runs.push_back(series);
+        }
+      Step6::write_picture(long_runs);
     }
   catch (std::exception &exc)
     {
