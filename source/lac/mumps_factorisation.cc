@@ -1,6 +1,8 @@
 #include <ifem/base/input_error.h>
 #include <ifem/lac/mumps_factorisation.h>
 
+#include <deal.II/base/timer.h>
+
 #include <Epetra_Import.h>
 #include <Epetra_Map.h>
 #include <Epetra_Vector.h>
@@ -44,8 +46,7 @@ namespace ifem
         throw RunAborted("MUMPS: the " + std::string(phase) + " of " + what +
                          " failed (INFOG(1) = " + std::to_string(INFOG(1)) +
                          ", INFOG(2) = " + std::to_string(INFOG(2)) +
-                         (INFOG(1) == -10 ? ": the matrix is numerically singular" : "") +
-                         ")");
+                         (INFOG(1) == -10 ? ": the matrix is numerically singular" : "") + ")");
     }
 
 
@@ -77,11 +78,11 @@ namespace ifem
                                   const std::string                    &name)
     {
       clear();
-      what                       = name;
-      const Epetra_CrsMatrix &M  = A.trilinos_matrix();
-      comm                       = A.get_mpi_communicator();
-      host                       = Utilities::MPI::this_mpi_process(comm) == 0;
-      n                          = A.m();
+      what                      = name;
+      const Epetra_CrsMatrix &M = A.trilinos_matrix();
+      comm                      = A.get_mpi_communicator();
+      host                      = Utilities::MPI::this_mpi_process(comm) == 0;
+      n                         = A.m();
       AssertThrow(A.m() == A.n(), ExcMessage("MumpsFactorisation: the matrix is not square"));
 
       // Symmetric to round-off? A x against A^T x for two fixed vectors (an unsymmetric
@@ -135,16 +136,16 @@ namespace ifem
 
       instance                  = std::make_unique<Instance>();
       instance->id.comm_fortran = static_cast<MUMPS_INT>(MPI_Comm_c2f(comm));
-      instance->id.par          = 1; // the host works too
+      instance->id.par          = 1;                 // the host works too
       instance->id.sym          = symmetric ? 2 : 0; // general symmetric, or unsymmetric
       run(-1, "initialisation");
-      ICNTL(1)          = -1; // no messages: errors are reported through INFOG
-      ICNTL(2)          = -1;
-      ICNTL(3)          = -1;
-      ICNTL(4)          = 0;
-      ICNTL(5)          = 0; // assembled
-      ICNTL(18)         = 3; // distributed by rows, as the matrix is
-      ICNTL(14)         = 30; // percent of extra workspace for pivoting
+      ICNTL(1)             = -1; // no messages: errors are reported through INFOG
+      ICNTL(2)             = -1;
+      ICNTL(3)             = -1;
+      ICNTL(4)             = 0;
+      ICNTL(5)             = 0;  // assembled
+      ICNTL(18)            = 3;  // distributed by rows, as the matrix is
+      ICNTL(14)            = 30; // percent of extra workspace for pivoting
       instance->id.n       = static_cast<MUMPS_INT>(n);
       instance->id.nnz_loc = static_cast<MUMPS_INT8>(values.size());
       instance->id.irn_loc = rows_1.data();
@@ -166,9 +167,9 @@ namespace ifem
             run(2, "factorisation"); // reports the error
           break;
         }
-      memory           = INFOG(22);
-      n_factor_entries = INFOG(29) >= 0 ? std::int64_t(INFOG(29)) :
-                                          -std::int64_t(INFOG(29)) * 1000000;
+      memory = INFOG(22);
+      n_factor_entries =
+        INFOG(29) >= 0 ? std::int64_t(INFOG(29)) : -std::int64_t(INFOG(29)) * 1000000;
     }
 
 
@@ -233,37 +234,106 @@ namespace ifem
     {
       Assert(is_factorised(), ExcInternalError());
       Assert(columns.size() == rows.size(), ExcInternalError());
-      // On several ranks MUMPS's pruned solve for selected entries is slow (measured on
-      // the paper's leaflet: 13.7 s on 2 ranks against 0.19 s on one, for the same
-      // entries): there the columns come from back-substitutions with unit vectors,
-      // a block of them per solve
-      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      const std::size_t total =
+        Utilities::MPI::broadcast(comm, host ? columns.size() : std::size_t(0), 0);
+      entries.assign(columns.size(), {});
+      // the requests [next, next + count) by @p method, timed
+      std::size_t next = 0;
+      const auto  part = [&](const InverseMethod method, const std::size_t count) {
+        const auto                                        from = next, to = next + count;
+        std::vector<types::global_dof_index>              c;
+        std::vector<std::vector<types::global_dof_index>> r;
+        std::vector<std::vector<double>>                  e;
+        if (host)
+          {
+            c.assign(columns.begin() + from, columns.begin() + to);
+            r.assign(rows.begin() + from, rows.begin() + to);
+          }
+        Timer timer;
+        if (method == InverseMethod::unit_solves)
+          unit_solve_inverse_entries(c, r, e);
+        else
+          selected_inverse_entries(c, r, e);
+        const int m = method == InverseMethod::unit_solves ? 1 : 0;
+        measured[m] = true; // on every rank
+        if (host)
+          {
+            seconds_per_column[m] = timer.wall_time() / count;
+            std::move(e.begin(), e.end(), entries.begin() + from);
+          }
+        last_method = method;
+        next        = to;
+      };
+      if (total == 0)
+        return;
+
+      // One rank: MUMPS's pruned solve unless told otherwise (measured on the paper's
+      // leaflet: 0.19 s for what takes 13.7 s on 2 ranks).
+      if (inverse_method != InverseMethod::by_cost ||
+          Utilities::MPI::n_mpi_processes(comm) == 1)
         {
-          const unsigned int n_columns =
-            Utilities::MPI::broadcast(comm, host ? columns.size() : std::size_t(0), 0);
-          entries.assign(columns.size(), {});
-          constexpr unsigned int block = 64;
-          std::vector<double>    rhs;
-          for (unsigned int first = 0; first < n_columns; first += block)
-            {
-              const unsigned int b = std::min(block, n_columns - first);
-              if (host)
-                {
-                  rhs.assign(std::size_t(n) * b, 0.);
-                  for (unsigned int k = 0; k < b; ++k)
-                    rhs[std::size_t(k) * n + columns[first + k]] = 1;
-                }
-              solve_on_host(rhs, b, false);
-              for (unsigned int k = 0; host && k < b; ++k)
-                {
-                  auto &e = entries[first + k];
-                  e.resize(rows[first + k].size());
-                  for (unsigned int r = 0; r < e.size(); ++r)
-                    e[r] = rhs[std::size_t(k) * n + rows[first + k][r]];
-                }
-            }
+          part(inverse_method == InverseMethod::unit_solves ? InverseMethod::unit_solves :
+                                                              InverseMethod::selected_entries,
+               total);
           return;
         }
+      // Several ranks: a method not measured yet takes (a block of) 64 requests, then the
+      // rest goes to the one that cost less per column the last time
+      constexpr std::size_t trial = 64;
+      for (const InverseMethod method :
+           {InverseMethod::selected_entries, InverseMethod::unit_solves})
+        if (!measured[method == InverseMethod::unit_solves ? 1 : 0] && next < total)
+          part(method, std::min(trial, total - next));
+      if (next < total)
+        {
+          int unit = host && seconds_per_column[1] <= seconds_per_column[0];
+          unit     = Utilities::MPI::broadcast(comm, unit, 0);
+          part(unit ? InverseMethod::unit_solves : InverseMethod::selected_entries,
+               total - next);
+        }
+    }
+
+
+
+    void
+    MumpsFactorisation::unit_solve_inverse_entries(
+      const std::vector<types::global_dof_index>              &columns,
+      const std::vector<std::vector<types::global_dof_index>> &rows,
+      std::vector<std::vector<double>>                        &entries)
+    {
+      const unsigned int n_columns =
+        Utilities::MPI::broadcast(comm, host ? columns.size() : std::size_t(0), 0);
+      entries.assign(columns.size(), {});
+      constexpr unsigned int block = 64;
+      std::vector<double>    rhs;
+      for (unsigned int first = 0; first < n_columns; first += block)
+        {
+          const unsigned int b = std::min(block, n_columns - first);
+          if (host)
+            {
+              rhs.assign(std::size_t(n) * b, 0.);
+              for (unsigned int k = 0; k < b; ++k)
+                rhs[std::size_t(k) * n + columns[first + k]] = 1;
+            }
+          solve_on_host(rhs, b, false);
+          for (unsigned int k = 0; host && k < b; ++k)
+            {
+              auto &e = entries[first + k];
+              e.resize(rows[first + k].size());
+              for (unsigned int r = 0; r < e.size(); ++r)
+                e[r] = rhs[std::size_t(k) * n + rows[first + k][r]];
+            }
+        }
+    }
+
+
+
+    void
+    MumpsFactorisation::selected_inverse_entries(
+      const std::vector<types::global_dof_index>              &columns,
+      const std::vector<std::vector<types::global_dof_index>> &rows,
+      std::vector<std::vector<double>>                        &entries)
+    {
       // the requested pattern by column of A^{-1}, as MUMPS takes it (every column 1 ... n
       // listed, most of them empty)
       std::vector<int>    pointers, indices;

@@ -9,8 +9,10 @@
 // - selected entries of A^{-1} (a block of 30 columns on 40 rows, as the capacitance
 //   solver asks for them) against the same entries of solves with unit vectors (below
 //   1e-12), and the block's sum of entries as a regression value (10 digits, the same on 1
-//   and 2 ranks; on 1 rank the entries are MUMPS's pruned selected-inverse solve, on 2 the
-//   blocked unit-vector solves inverse_entries() uses there);
+//   and 2 ranks), by each method: MUMPS's pruned selected-inverse solve and blocked
+//   unit-vector solves, each forced, and the choice by cost in three calls (on 1 rank the
+//   pruned solve each time, on 2 each method once, then the cheaper), which the test
+//   checks against that rule;
 // - the symmetric stencil (no convection) is detected and factorised as L D L^T, with fewer
 //   factor entries, its solve's residual and entries of its inverse checked the same way;
 // - a singular matrix (a zero row) stops with MUMPS's error named.
@@ -88,20 +90,20 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
-  ConditionalOStream out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
-  const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
-  const unsigned int rank  = Utilities::MPI::this_mpi_process(comm);
-  IndexSet           owned(N);
+  ConditionalOStream               out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
+  const unsigned int               ranks = Utilities::MPI::n_mpi_processes(comm);
+  const unsigned int               rank  = Utilities::MPI::this_mpi_process(comm);
+  IndexSet                         owned(N);
   owned.add_range(N * rank / ranks, N * (rank + 1) / ranks);
 
   TrilinosWrappers::SparseMatrix A;
   build(A, owned, comm, false);
   lac::MumpsFactorisation lu;
   lu.factorise(A, "the test matrix");
-  out << "factorised: size " << lu.size() << ", symmetric: " << (lu.is_symmetric() ? "yes" : "no")
-      << ", factor entries > 0: "
-      << (lu.factor_entries() > 0 ? "yes" : "no") << ", memory > 0: "
-      << (lu.memory_mb() > 0 ? "yes" : "no") << "\n";
+  out << "factorised: size " << lu.size()
+      << ", symmetric: " << (lu.is_symmetric() ? "yes" : "no")
+      << ", factor entries > 0: " << (lu.factor_entries() > 0 ? "yes" : "no")
+      << ", memory > 0: " << (lu.memory_mb() > 0 ? "yes" : "no") << "\n";
 
   using Vector = TrilinosWrappers::MPI::Vector;
   Vector b(owned, comm), x(owned, comm), r(owned, comm);
@@ -155,27 +157,56 @@ main(int argc, char **argv)
           for (unsigned int i = 0; i < 40; ++i)
             rows.back().push_back(680 + (7 * i) % 40);
         }
-    std::vector<std::vector<double>> entries;
-    lu.inverse_entries(columns, rows, entries);
-    double difference = 0, size = 0, sum = 0;
+    // the columns by unit-vector solves, the expectation of every method
+    std::vector<std::vector<double>> expected(lu.is_host() ? 30 : 0);
     for (unsigned int j = 0; j < 30; ++j)
       {
-        // column 729 - j of A^{-1} by a solve with a unit vector
         std::vector<double> e(lu.is_host() ? N : 0, 0.);
         if (lu.is_host())
           e[729 - j] = 1;
         lu.solve_on_host(e, 1, false);
         for (unsigned int i = 0; lu.is_host() && i < 40; ++i)
+          expected[j].push_back(e[rows[j][i]]);
+      }
+    using Method     = lac::MumpsFactorisation::InverseMethod;
+    const auto check = [&](const Method method, const std::string &name) {
+      lu.set_inverse_method(method);
+      std::vector<std::vector<double>> entries;
+      lu.inverse_entries(columns, rows, entries);
+      double difference = 0, size = 0, sum = 0;
+      for (unsigned int j = 0; lu.is_host() && j < 30; ++j)
+        for (unsigned int i = 0; i < 40; ++i)
           {
-            const double expected = e[rows[j][i]];
-            difference = std::max(difference, std::abs(entries[j][i] - expected));
-            size       = std::max(size, std::abs(expected));
+            difference = std::max(difference, std::abs(entries[j][i] - expected[j][i]));
+            size       = std::max(size, std::abs(expected[j][i]));
             sum += entries[j][i];
           }
+      out << "30 x 40 entries of A^{-1} (" << name
+          << ") against solves with unit vectors: relative difference "
+          << one_digit(difference / size) << ", their sum " << std::setprecision(10) << sum
+          << "\n";
+      return lu.last_inverse_method();
+    };
+    // by cost: on one rank the pruned solve every time; on several each method once (the
+    // pruned solve first; 30 requests are less than its trial of 64), then the one that
+    // cost less per column
+    std::vector<Method> used;
+    for (unsigned int call = 0; call < 3; ++call)
+      used.push_back(check(Method::by_cost, "by cost, call " + std::to_string(call + 1)));
+    const bool rule = Utilities::MPI::n_mpi_processes(comm) == 1 ?
+                        used == std::vector<Method>(3, Method::selected_entries) :
+                        (used[0] == Method::selected_entries && used[1] == Method::unit_solves);
+    out << "by cost: the methods of the three calls follow the rule for this number of "
+           "ranks: "
+        << (rule ? "yes" : "no") << "\n";
+    // each method forced
+    for (const auto &[method, name] : {std::make_pair(Method::selected_entries, "pruned solve"),
+                                       std::make_pair(Method::unit_solves, "unit solves")})
+      {
+        const Method m = check(method, name);
+        out << "  used: " << (m == method ? "as set" : "not as set") << "\n";
       }
-    out << "30 x 40 entries of A^{-1} against solves with unit vectors: relative difference "
-        << one_digit(difference / size) << "\n"
-        << "their sum " << std::setprecision(10) << sum << "\n";
+    lu.set_inverse_method(Method::by_cost);
   }
 
   // without convection the matrix is symmetric: factorised as L D L^T, the same checks

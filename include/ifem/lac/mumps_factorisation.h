@@ -123,6 +123,41 @@ namespace ifem
                       const std::vector<std::vector<types::global_dof_index>> &rows,
                       std::vector<std::vector<double>>                        &values);
 
+      /** How inverse_entries() computes the entries. */
+      enum class InverseMethod
+      {
+        /**
+         * On one rank selected_entries. On several: a method not used yet takes up to 64
+         * of the requests (selected entries first, then unit solves), and the rest go to
+         * whichever took less wall time per requested column the last time it was used
+         * (measured on the host, the choice broadcast). On the paper's leaflet the pruned
+         * solve is 6 times slower than the unit solves on 2 ranks, on OpenIFEM's scene
+         * twice as fast (doc/ifem.md).
+         */
+        by_cost,
+        /** MUMPS's pruned solve for the requested entries (ICNTL(30)). */
+        selected_entries,
+        /** Back-substitutions with unit vectors, 64 columns per solve. */
+        unit_solves
+      };
+
+      /** The method of the next inverse_entries() calls (by_cost unless set). */
+      void
+      set_inverse_method(const InverseMethod method)
+      {
+        inverse_method = method;
+      }
+
+      /**
+       * The method of the last inverse_entries() call's last part (selected_entries before
+       * any; by_cost may split a call between the two).
+       */
+      InverseMethod
+      last_inverse_method() const
+      {
+        return last_method;
+      }
+
       /**
        * Memory of the factorisation in MB, summed over the ranks (MUMPS's INFOG(22): what
        * the factorisation used at its peak).
@@ -145,12 +180,31 @@ namespace ifem
       void
       run(const int job, const char *phase);
 
+      /** inverse_entries() by MUMPS's pruned solve. */
+      void
+      selected_inverse_entries(const std::vector<types::global_dof_index>              &columns,
+                               const std::vector<std::vector<types::global_dof_index>> &rows,
+                               std::vector<std::vector<double>> &entries);
+
+      /** inverse_entries() by blocked back-substitutions with unit vectors. */
+      void
+      unit_solve_inverse_entries(const std::vector<types::global_dof_index> &columns,
+                                 const std::vector<std::vector<types::global_dof_index>> &rows,
+                                 std::vector<std::vector<double>> &entries);
+
+      InverseMethod inverse_method = InverseMethod::by_cost;
+      InverseMethod last_method    = InverseMethod::selected_entries;
+      /** Whether each method (selected entries, unit solves) has been used (every rank). */
+      bool measured[2] = {false, false};
+      /** Wall seconds per requested column of each method's last use (on the host). */
+      double seconds_per_column[2] = {0, 0};
+
       struct Instance;
       std::unique_ptr<Instance>      instance;
-      MPI_Comm                       comm = MPI_COMM_SELF;
+      MPI_Comm                       comm      = MPI_COMM_SELF;
       bool                           host      = true;
       bool                           symmetric = false;
-      types::global_dof_index        n    = 0;
+      types::global_dof_index        n         = 0;
       std::string                    what;
       std::unique_ptr<Epetra_Map>    host_map;
       std::unique_ptr<Epetra_Map>    row_map;
