@@ -60,7 +60,7 @@ ifem_add_tutorial_step(NAME step-3 ABS 1e-11 REL 1e-6)
 # step-4: the IFEM loop of Eqs. 23a-f written out, the falling disk in creeping flow. What
 # it prints is the terminal velocity and its error against Eq. 24 (theory, computed from
 # the scene's numbers), for the RKPM and the FE kernel on the coarsest mesh. These are
-# first-order interface errors of -15 % and -10 % (the results page has their convergence):
+# first-order interface errors of -16 % and -10 % (the results page has their convergence):
 # the velocities are this program's (a regression, 1e-6 relative: the direct solver's
 # round-off), and the same to 1e-6 as the `ifem` runner's on
 # prm/falling_disk_stokes_uniform.prm at the same time step (the results page).
@@ -76,4 +76,9 @@ ifem_add_tutorial_step(NAME step-4 ABS 1e-9 REL 1e-6)
 ifem_add_tutorial_step(NAME step-5 ABS 1e-9 REL 1e-6)
 
 # step-6: the scene runner's classes on eight variations of the stability study's scene.
+# The outcomes (ran, refused naming an entry, stopped in a step) follow the guard's rule on
+# the printed eigenvalues; the area changes of the runs that end are what
+# incompressibility leaves (4e-10 ... 9e-8, compared to 1e-9 absolute; the soft
+# neo-Hookean disk's 6 % drift is the results page's point, a regression); eigenvalues and
+# states are a regression (1e-6 relative).
 ifem_add_tutorial_step(NAME step-6 ABS 1e-9 REL 1e-6 LIBRARY ifem_app)
