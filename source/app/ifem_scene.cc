@@ -708,6 +708,13 @@ namespace ifem
                 << " times); capacitance solver memory " << std::setprecision(1)
                 << stats.capacitance_memory << " MB (peak " << stats.capacitance_peak_memory
                 << " MB)" << std::defaultfloat << "\n";
+          if (stats.by_cost_steps[0] + stats.by_cost_steps[1] > 0)
+            pcout << "  semi-implicit solver by cost: capacitance " << stats.by_cost_steps[0]
+                  << " steps (last measured " << std::fixed << std::setprecision(1)
+                  << 1e3 * stats.by_cost_costs[0] << " ms per step), gmres "
+                  << stats.by_cost_steps[1] << " steps (" << 1e3 * stats.by_cost_costs[1]
+                  << " ms), " << stats.by_cost_switches << " changes of path"
+                  << std::defaultfloat << "\n";
         }
       // (deterministic: printed also without timing when the tangent may be kept)
       if (ifem_parameters.scheme == IFEMParameters::Scheme::semi_implicit &&

@@ -144,9 +144,13 @@ namespace ifem
       {
         out << "  coupling scheme: semi-implicit (Phi^T ((1 - rho/rho_s) M/dt + dt K) Phi "
                "in the fluid's matrix; ";
-        if (parameters.semi_implicit_solve.capacitance)
+        if (parameters.semi_implicit_solve.path == lac::SemiImplicitPath::capacitance)
           out << "solved with the capacitance matrix once the fluid's matrix stays, before "
                  "that ";
+        else if (parameters.semi_implicit_solve.path == lac::SemiImplicitPath::by_cost)
+          out << "solved, once the fluid's matrix stays, with the capacitance matrix or GMRES, "
+                 "whichever measures cheaper per step (trials of "
+              << parameters.semi_implicit_solve.trial_steps << " counted steps), before that ";
         out << "GMRES to " << parameters.semi_implicit_solve.relative_tolerance
             << " preconditioned by its factorisation, renewed ";
         if (parameters.semi_implicit_solve.refactorisation_iterations > 0)

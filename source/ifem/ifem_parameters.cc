@@ -12,7 +12,10 @@ namespace ifem
       {"automatic", lac::CapacitanceSpace::automatic},
       {"solid points", lac::CapacitanceSpace::solid_points},
       {"fluid band", lac::CapacitanceSpace::fluid_band}};
-    const NamedValues<bool> semi_implicit_solvers = {{"capacitance", true}, {"gmres", false}};
+    const NamedValues<lac::SemiImplicitPath> semi_implicit_solvers = {
+      {"capacitance", lac::SemiImplicitPath::capacitance},
+      {"gmres", lac::SemiImplicitPath::gmres},
+      {"by cost", lac::SemiImplicitPath::by_cost}};
     const NamedValues<bool> time_step_choices     = {{"given", false}, {"from bound", true}};
   } // namespace
 
@@ -40,7 +43,7 @@ namespace ifem
       semi_implicit_solvers.add_parameter(
         prm,
         "Semi-implicit solver",
-        semi_implicit_solve.capacitance,
+        semi_implicit_solve.path,
         "How the fluid's system with the semi-implicit coupling's term Phi^T C Phi is solved. "
         "capacitance: exactly, with the fluid's own factorisation, through a dense "
         "capacitance matrix (see 'Capacitance space'; J^{-1} on the fluid DoFs the kernels "
@@ -49,7 +52,17 @@ namespace ifem
         "LU per step, whatever the stiffness; for steps whose fluid matrix is new (the first "
         "two of BDF2) GMRES is "
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
-        "'Refactorisation iterations' says (cheap only while the solid hardly moves).");
+        "'Refactorisation iterations' says (cheap only while the solid hardly moves). by "
+        "cost: each of the two in turn for a trial of 'Solver trial steps' steps (the step "
+        "after a change of path or of the fluid's matrix, which pays for setting the path "
+        "up, not counted), then the one with the lower measured wall time per step for at "
+        "least ten trials' length, longer the more the two differ, then a trial of the other "
+        "again (doc/ifem.md); the answers agree to the GMRES tolerance.");
+      prm.add_parameter("Solver trial steps",
+                        semi_implicit_solve.trial_steps,
+                        "With 'Semi-implicit solver = by cost': the steps of a trial whose "
+                        "mean wall time is a path's measured cost.",
+                        Patterns::Integer(1));
       capacitance_spaces.add_parameter(
         prm,
         "Capacitance space",

@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/lac/solver_gmres.h>
@@ -44,13 +45,20 @@ namespace ifem
       op                  = &added;
       settings            = s;
       factorisation_stale = true;
-      if (settings.capacitance && op->n_factor_rows() > 0)
+      if (settings.path != SemiImplicitPath::gmres && op->n_factor_rows() > 0)
         {
           if (!capacitance)
             capacitance = std::make_unique<CapacitanceSolver>(constraints, timer);
         }
       else
         capacitance.reset();
+      if (settings.path == SemiImplicitPath::by_cost && capacitance)
+        {
+          if (!path_choice)
+            path_choice = std::make_unique<SolvePathChoice>(settings.trial_steps);
+        }
+      else
+        path_choice.reset();
     }
 
 
@@ -63,6 +71,8 @@ namespace ifem
       factorisation_stale = true;
       if (capacitance)
         capacitance->clear();
+      if (path_choice)
+        path_choice->matrix_changed();
     }
 
 
@@ -73,6 +83,8 @@ namespace ifem
       factorisation_stale = true;
       if (capacitance)
         capacitance->clear();
+      if (path_choice)
+        path_choice->matrix_changed();
     }
 
 
@@ -88,30 +100,57 @@ namespace ifem
       Assert(op != nullptr, ExcMessage("AddedOperatorSolver: no operator set"));
       // The exact capacitance solve pays off once J stays the same from step to step
       // (the steps with a new J, e.g. the first two of BDF2, use GMRES on J + L)
-      if (capacitance && J_unchanged && op->n_factor_rows() > 0)
+      const bool may_use_capacitance = capacitance && J_unchanged && op->n_factor_rows() > 0;
+      if (may_use_capacitance && path_choice)
         {
-          if (!capacitance->is_factorised())
-            capacitance->factorise(J);
-          const std::size_t n_columns = capacitance->n_columns();
-          capacitance->solve(*op, x, b, settings.capacitance_space);
-          ++statistics_.capacitance_solves;
-          if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
-            ++statistics_.capacitance_band_solves;
-          statistics_.capacitance_size = capacitance->last_system_size();
-          statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
-          const auto counts                            = capacitance->dense_system_counts();
-          statistics_.capacitance_lu                   = counts[0];
-          statistics_.capacitance_reference_solves     = counts[1];
-          statistics_.capacitance_reference_iterations = counts[2];
-          statistics_.capacitance_band                 = capacitance->band_size();
-          statistics_.capacitance_compactions          = capacitance->n_band_compactions();
-          statistics_.capacitance_memory               = capacitance->memory_mb();
-          statistics_.capacitance_peak_memory =
-            std::max(statistics_.capacitance_peak_memory, statistics_.capacitance_memory);
-          last_linear_iterations = 0;
+          // by cost: the path the choice names, timed (the largest time over the ranks,
+          // so that all make the same choice)
+          const SolvePathChoice::Path path = path_choice->path();
+          Timer                       clock;
+          if (path == SolvePathChoice::capacitance)
+            solve_by_capacitance(x, b, J);
+          else
+            solve_by_gmres(J, x, b, iterate, time);
+          path_choice->record(Utilities::MPI::max(clock.wall_time(), comm));
+          for (const auto p : {SolvePathChoice::capacitance, SolvePathChoice::gmres})
+            {
+              statistics_.by_cost_steps[p] = path_choice->steps(p);
+              statistics_.by_cost_costs[p] = path_choice->cost(p);
+            }
+          statistics_.by_cost_switches = path_choice->switches();
         }
+      else if (may_use_capacitance)
+        solve_by_capacitance(x, b, J);
       else
         solve_by_gmres(J, x, b, iterate, time);
+    }
+
+
+
+    void
+    AddedOperatorSolver::solve_by_capacitance(VectorType                           &x,
+                                              const VectorType                     &b,
+                                              const TrilinosWrappers::SparseMatrix &J)
+    {
+      if (!capacitance->is_factorised())
+        capacitance->factorise(J);
+      const std::size_t n_columns = capacitance->n_columns();
+      capacitance->solve(*op, x, b, settings.capacitance_space);
+      ++statistics_.capacitance_solves;
+      if (capacitance->last_solve_space() == CapacitanceSpace::fluid_band)
+        ++statistics_.capacitance_band_solves;
+      statistics_.capacitance_size = capacitance->last_system_size();
+      statistics_.capacitance_columns += capacitance->n_columns() - n_columns;
+      const auto counts                            = capacitance->dense_system_counts();
+      statistics_.capacitance_lu                   = counts[0];
+      statistics_.capacitance_reference_solves     = counts[1];
+      statistics_.capacitance_reference_iterations = counts[2];
+      statistics_.capacitance_band                 = capacitance->band_size();
+      statistics_.capacitance_compactions          = capacitance->n_band_compactions();
+      statistics_.capacitance_memory               = capacitance->memory_mb();
+      statistics_.capacitance_peak_memory =
+        std::max(statistics_.capacitance_peak_memory, statistics_.capacitance_memory);
+      last_linear_iterations = 0;
     }
 
 

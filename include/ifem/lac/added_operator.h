@@ -112,6 +112,17 @@ namespace ifem
     };
 
     /**
+     * Which way AddedOperatorSolver solves a step while J stays the same: the capacitance
+     * matrix, GMRES on J + L, or whichever measures cheaper per step (SolvePathChoice).
+     */
+    enum class SemiImplicitPath
+    {
+      capacitance,
+      gmres,
+      by_cost
+    };
+
+    /**
      * How NavierStokes solves its linear systems while an AddedOperator is set: GMRES on
      * (J + L) with right preconditioning by a direct factorisation of (J + L_f), L_f the
      * operator as it was at the last factorisation. The factorisation is renewed when J
@@ -123,10 +134,13 @@ namespace ifem
     struct AddedOperatorSolve
     {
       /**
-       * With a constant fluid matrix J and an operator in factored form, solve each step
-       * exactly by the capacitance matrix of L (CapacitanceSolver) instead of GMRES.
+       * With a constant fluid matrix J and an operator in factored form: solve each step
+       * exactly by the capacitance matrix of L (CapacitanceSolver), by GMRES, or by the
+       * one that measures cheaper (SolvePathChoice).
        */
-      bool             capacitance                = true;
+      SemiImplicitPath path = SemiImplicitPath::capacitance;
+      /** With SemiImplicitPath::by_cost: the counted steps of a trial. */
+      unsigned int     trial_steps                = 4;
       CapacitanceSpace capacitance_space          = CapacitanceSpace::automatic;
       double           relative_tolerance         = 1e-10;
       unsigned int     refactorisation_iterations = 0;

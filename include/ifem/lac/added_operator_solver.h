@@ -12,6 +12,7 @@
 
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/capacitance_solver.h>
+#include <ifem/lac/solve_path_choice.h>
 
 #include <array>
 #include <functional>
@@ -27,6 +28,8 @@ namespace ifem
      * L (the semi-implicit coupling's solid term), by one of two paths:
      *   - while J stays the same from step to step and L has a factored form: exactly, by
      *     the capacitance matrix of L with a factorisation of J alone (CapacitanceSolver);
+     *     or, as AddedOperatorSolve::path says, by the path below, or by whichever of the
+     *     two measures cheaper per step (SolvePathChoice);
      *   - otherwise: GMRES on J + L, right-preconditioned by a direct factorisation of
      *     J + L_f, L_f the operator at the last factorisation. The factorisation is renewed
      *     when J changes and by the rule of AddedOperatorSolve (a fixed number of
@@ -56,15 +59,21 @@ namespace ifem
         unsigned int capacitance_size        = 0; ///< of the last one's dense matrix
         /** The dense capacitance systems (either space): LU factorisations, solves by
          * GMRES preconditioned with an earlier one, and their iterations. */
-        std::size_t capacitance_lu                   = 0;
-        std::size_t capacitance_reference_solves     = 0;
-        std::size_t capacitance_reference_iterations = 0;
+        std::size_t  capacitance_lu                   = 0;
+        std::size_t  capacitance_reference_solves     = 0;
+        std::size_t  capacitance_reference_iterations = 0;
         unsigned int capacitance_band        = 0; ///< band DoFs held after the last solve
         unsigned int capacitance_compactions = 0; ///< band cut down to the reached DoFs
         /** The capacitance solver's memory (J's factorisation, J^{-1} on the band and the
          * dense work matrices), MB: after the last solve, and the largest. */
-        double       capacitance_memory      = 0;
-        double       capacitance_peak_memory = 0;
+        double capacitance_memory      = 0;
+        double capacitance_peak_memory = 0;
+        /** With SemiImplicitPath::by_cost: the steps each path solved (capacitance,
+         * GMRES), their last measured costs in seconds per step (negative: not yet), and
+         * the changes of path. */
+        std::array<unsigned int, 2> by_cost_steps    = {{0, 0}};
+        std::array<double, 2>       by_cost_costs    = {{-1., -1.}};
+        unsigned int                by_cost_switches = 0;
       };
 
       /** Adds the entries of J's sparsity pattern (constraints condensed) to its argument. */
@@ -139,6 +148,11 @@ namespace ifem
       /** Assembles J + L and factorises it. */
       void
       factorise(const TrilinosWrappers::SparseMatrix &J);
+      /** The capacitance path: exactly, with J's factorisation (J stays the same). */
+      void
+      solve_by_capacitance(VectorType                           &x,
+                           const VectorType                     &b,
+                           const TrilinosWrappers::SparseMatrix &J);
       /** GMRES on (J + L) x = b, preconditioned by the last factorisation. */
       void
       solve_by_gmres(const TrilinosWrappers::SparseMatrix &J,
@@ -165,6 +179,7 @@ namespace ifem
       std::unique_ptr<SolverControl>                  coupled_control;
       bool                               factorisation_stale = true; ///< renew first
       std::unique_ptr<CapacitanceSolver> capacitance;                ///< for a constant J
+      std::unique_ptr<SolvePathChoice>   path_choice; ///< with SemiImplicitPath::by_cost
       double                             factorisation_time = 0; ///< wall time of the last one
       double       extra_iteration_time                     = 0; ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
