@@ -98,7 +98,7 @@ namespace ifem
     NavierStokes<dim>::execute_refinement()
     {
       TimerOutput::Scope scope(timer, "fluid: regrid");
-      AssertThrow(!added_solver,
+      AssertThrow(!added_operator,
                   ExcMessage("the fluid mesh cannot be refined while an added operator is "
                              "set (its matrix lives on the old mesh)"));
       // the solution and its BDF2 history level, carried to the new mesh
@@ -328,12 +328,13 @@ namespace ifem
       IFEM_CHECK_INPUT(op == nullptr || parameters.linear_solver == LinearSolver::direct,
                        "Fluid/Linear solver: an operator added to the fluid's equations "
                        "(the semi-implicit IFEM coupling) needs the direct solver");
+      // The solver outlives an operator taken away (as for a regrid, which sets it again on
+      // the new mesh): what its solves have cost, and the measured choice of path, go on
+      // over the whole run; its factorisations are renewed (reinit() on new DoFs)
       if ((op == nullptr) != (added_operator == nullptr))
         {
           matrix_is_factorised = false; // the next step factorises what it needs
-          if (op == nullptr)
-            added_solver.reset();
-          else
+          if (op != nullptr && !added_solver)
             added_solver = std::make_unique<lac::AddedOperatorSolver>(
               zero_constraints,
               locally_owned_dofs,

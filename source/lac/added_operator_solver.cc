@@ -69,6 +69,8 @@ namespace ifem
       for (auto &w : work)
         w.reinit(owned, comm);
       factorisation_stale = true;
+      coupled_solver.reset(); // the factorisation of the old DoFs' J + L goes
+      coupled_matrix.clear();
       if (capacitance)
         capacitance->clear();
       if (path_choice)

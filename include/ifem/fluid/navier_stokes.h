@@ -448,7 +448,7 @@ namespace ifem
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
 
       const lac::AddedOperator                       *added_operator = nullptr;
-      std::unique_ptr<lac::AddedOperatorSolver>       added_solver; ///< while it is set
+      std::unique_ptr<lac::AddedOperatorSolver>       added_solver; ///< from the first operator set on (kept over regrids)
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
 
