@@ -54,10 +54,11 @@ namespace ifem
         "used. gmres: GMRES preconditioned by a factorisation of the whole matrix, renewed as "
         "'Refactorisation iterations' says (cheap only while the solid hardly moves). by "
         "cost: each of the two in turn for a trial of 'Solver trial steps' steps (the step "
-        "after a change of path or of the fluid's matrix, which pays for setting the path "
-        "up, not counted), then the one with the lower measured wall time per step for at "
-        "least ten trials' length, longer the more the two differ, then a trial of the other "
-        "again (doc/ifem.md); the answers agree to the GMRES tolerance.");
+        "after a change of path, which pays for setting the path up, not counted; a trial "
+        "that is clearly dearer than the other path ends early), then the one with the "
+        "lower measured wall time per step for at least ten trials' length, longer the more "
+        "the two differ, then a trial of the other again (doc/ifem.md); the answers agree "
+        "to the GMRES tolerance.");
       prm.add_parameter("Solver trial steps",
                         semi_implicit_solve.trial_steps,
                         "With 'Semi-implicit solver = by cost': the steps of a trial whose "

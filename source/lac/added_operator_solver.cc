@@ -73,8 +73,6 @@ namespace ifem
       coupled_matrix.clear();
       if (capacitance)
         capacitance->clear();
-      if (path_choice)
-        path_choice->matrix_changed();
     }
 
 
@@ -85,8 +83,6 @@ namespace ifem
       factorisation_stale = true;
       if (capacitance)
         capacitance->clear();
-      if (path_choice)
-        path_choice->matrix_changed();
     }
 
 
@@ -256,8 +252,9 @@ namespace ifem
       coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
         *coupled_control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
       coupled_solver->initialize(coupled_matrix);
-      factorisation_stale  = false;
-      factorisation_time   = clock.wall_time();
+      factorisation_stale = false;
+      // (the largest over the ranks: every rank must take the same decisions from it)
+      factorisation_time   = Utilities::MPI::max(clock.wall_time(), comm);
       extra_iteration_time = 0;
       ++statistics_.factorisations;
       statistics_.nonzeros = coupled_matrix.n_nonzero_elements();
@@ -350,8 +347,12 @@ namespace ifem
       // When to factorise again: after a fixed number of iterations, or (automatic) when
       // the iterations the solves took beyond those of the first solve after the
       // factorisation have cost as much as the factorisation did
+      // (times the largest over the ranks, so that every rank sets the same iteration
+      // limits and renews the factorisation at the same step: GMRES and MUMPS are
+      // collective)
       if (last_linear_iterations > 0)
-        iteration_time_estimate = solve_clock.wall_time() / last_linear_iterations;
+        iteration_time_estimate =
+          Utilities::MPI::max(solve_clock.wall_time(), comm) / last_linear_iterations;
       if (fresh)
         iterations_after_factorisation = last_linear_iterations;
       else

@@ -38,21 +38,24 @@ namespace ifem
     SolvePathChoice::record(const double seconds)
     {
       ++n_steps[current];
-      // the first step after a change of path or of J pays for taking the path up: not
-      // counted
+      // the first step after a change of path pays for taking the path up: not counted
       if (skip_next)
         {
           skip_next = false;
           return;
         }
       recent.push_back(seconds);
-      if (++done < length)
+      const Path other = current == capacitance ? gmres : capacitance;
+      // a trial that is already clearly dearer than the other path ends early
+      const bool clearly_dearer =
+        is_trial && costs[other] >= 0 &&
+        std::accumulate(recent.begin(), recent.end(), 0.) > 2. * trial_steps * costs[other];
+      if (++done < length && !clearly_dearer)
         return;
 
       // the stint is over: the path's cost from its last trial_steps counted steps
       const std::size_t n = std::min<std::size_t>(recent.size(), trial_steps);
       costs[current]      = std::accumulate(recent.end() - n, recent.end(), 0.) / n;
-      const Path other    = current == capacitance ? gmres : capacitance;
       if (costs[other] < 0 || !is_trial)
         {
           // the other path has not been measured yet, or this was a run: its trial

@@ -16,6 +16,7 @@ ifem_add_unit_test(NAME capacitance_solver ABS 1e-9 REL 1e-9)
 ifem_add_unit_test(NAME capacitance_solver NPROC 2 ABS 1e-9 REL 1e-9)
 
 # --- lac: the measured choice between the capacitance path and GMRES (SolvePathChoice) on
-# model costs: the stints against the rule worked out by hand in the test's comments, the
-# choice following a change of costs, the overhead of the trials (printed with two digits)
+# model costs: the stints against the rule worked out by hand in the test's comments (trials
+# ended early included), the choice following a change of costs, the overhead of the trials
+# (printed with two digits)
 ifem_add_unit_test(NAME solve_path_choice ABS 0 REL 0)

@@ -6,13 +6,16 @@
 //   counted steps, r the ratio of the costs; with costs 10 and 50 (r = 5) that is 200 steps
 //   (201 with the set-up step), with 13 and 2 (r = 6.5) 275 (the trial's path goes on: 5 +
 //   275 = 280 in a row), with nearly equal costs 50 (51);
+// - a trial ends early once its counted steps cost more than twice the other path's cost
+//   times 4: the GMRES trials at 50 against 10 after 2 counted steps (3 with the set-up,
+//   100 > 80), the capacitance trials at 13 against 2 after 2 (26 > 16); the first trial
+//   (nothing to compare with yet) counts all 4;
 // - a change of costs during a run (the capacitance path three times dearer from step 300
 //   on, as when the solid's band grows) is found when the run ends, and the choice follows;
 // - the overhead of the trials against the cheaper path alone (model time with the choice
 //   over model time of the best single path, set-ups included) is printed with one digit:
 //   the rule bounds a trial's extra cost by about a tenth of the run that follows, so it
-//   stays near 1.1 (1.2 where the dearer path is 6.5 times dearer and its trials pay a
-//   set-up), and below 1 where the cheaper path changes.
+//   stays near 1.1, and below 1 where the cheaper path changes.
 
 #include <ifem/lac/solve_path_choice.h>
 

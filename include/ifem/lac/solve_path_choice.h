@@ -18,11 +18,13 @@ namespace ifem
      *
      * The rule, in stints of steps on one path:
      *   - the first step after a change of path, which pays for taking the path up again
-     *     (catching up on J^{-1} and a new dense LU, or a new factorisation of J + L), and
-     *     the first after a change of J (matrix_changed(): a regrid, a new time-step
-     *     coefficient) are not counted; a stint lasts until it has counted its steps;
+     *     (catching up on J^{-1} and a new dense LU, or a new factorisation of J + L), is
+     *     not counted; a stint lasts until it has counted its steps (the step after a
+     *     change of J, a regrid, is counted: either path pays its set-up there, and again
+     *     at every regrid);
      *   - a trial counts `trial_steps` steps on one path; their mean wall time is the
-     *     path's cost;
+     *     path's cost; a trial ends early once its counted steps have cost more than twice
+     *     what the other path would have spent on the whole trial;
      *   - the first two stints are trials of the capacitance path and of GMRES;
      *   - after a trial, the path with the lower cost runs for
      *     `max(10, 10 (r - 1)) (trial_steps + 1)` counted steps, r the ratio of the costs, so
@@ -53,16 +55,6 @@ namespace ifem
       /** The step just solved by path() took @p seconds; path() may change. */
       void
       record(const double seconds);
-
-      /**
-       * J has changed (a new time-step coefficient, a regrid): the next step pays for
-       * setting the path up again and is not counted.
-       */
-      void
-      matrix_changed()
-      {
-        skip_next = true;
-      }
 
       /** Steps solved by @p p so far. */
       unsigned int
