@@ -44,7 +44,9 @@ namespace ifem
           skip_next = false;
           return;
         }
-      recent.push_back(seconds);
+      recent.push_back(seconds); // the last trial_steps are all that is needed
+      if (recent.size() > trial_steps)
+        recent.erase(recent.begin());
       const Path other = current == capacitance ? gmres : capacitance;
       // a trial that is already clearly dearer than the other path ends early
       const bool clearly_dearer =
@@ -54,8 +56,7 @@ namespace ifem
         return;
 
       // the stint is over: the path's cost from its last trial_steps counted steps
-      const std::size_t n = std::min<std::size_t>(recent.size(), trial_steps);
-      costs[current]      = std::accumulate(recent.end() - n, recent.end(), 0.) / n;
+      costs[current] = std::accumulate(recent.begin(), recent.end(), 0.) / recent.size();
       if (costs[other] < 0 || !is_trial)
         {
           // the other path has not been measured yet, or this was a run: its trial

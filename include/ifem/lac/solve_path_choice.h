@@ -87,7 +87,7 @@ namespace ifem
       unsigned int                done      = 0;    ///< counted so far
       bool                        is_trial  = true; ///< this stint is a trial
       bool                        skip_next = true; ///< the next step is not counted
-      std::vector<double>         recent;           ///< counted costs of this stint
+      std::vector<double>         recent;           ///< its last trial_steps counted costs
       std::array<double, 2>       costs      = {{-1., -1.}};
       std::array<unsigned int, 2> n_steps    = {{0, 0}};
       unsigned int                n_switches = 0;
