@@ -11,6 +11,7 @@
 #include <ifem/ifem/sign_flip_eigenvalue.h>
 #include <ifem/fluid/fluid_setup.h>
 #include <ifem/app/ifem_scene.h>
+#include <ifem/ifem/body_force.h>
 #include <ifem/app/scene_output.h>
 #include <ifem/ifem/coupling_points.h>
 #include <ifem/ifem/coupling_report.h>
@@ -43,7 +44,13 @@ namespace ifem
       , coupling_parameters(input.coupling)
       , ifem_parameters(input.ifem)
       , mesh_adaptation(input.mesh_adaptation)
+      , flow_functionals(input.flow_functionals)
     {
+      IFEM_CHECK_INPUT(!flow_functionals.immersed_body_force ||
+                         (flow_functionals.reference_velocity > 0 &&
+                          flow_functionals.reference_length > 0),
+                       "Flow functionals/Reference velocity and Reference length must be "
+                       "positive with Immersed body force = true");
       IFEM_CHECK_INPUT(fluid_parameters.time_scheme != fluid::TimeScheme::steady,
                        "Fluid/Time scheme: an IFEM scene moves in time (not 'steady')");
       IFEM_CHECK_INPUT(solid_parameters.fixed_boundary_ids.empty() ||
@@ -433,6 +440,46 @@ namespace ifem
                           true,
                           scene.resume ? solver.time() :
                                          std::numeric_limits<double>::quiet_NaN());
+      // the force on the body of the Force boundary ids and the solid, after every step
+      std::unique_ptr<BodyForce<dim>> body_force;
+      std::vector<double>             body_row;
+      if (flow_functionals.immersed_body_force)
+        {
+          solver.track_fluid_force_on_solid();
+          std::vector<unsigned int> ids(flow_functionals.force_ids.begin(),
+                                        flow_functionals.force_ids.end());
+          const auto mesh_ids = fluid.get_dof_handler().get_triangulation().get_boundary_ids();
+          for (const auto id : ids)
+            IFEM_CHECK_INPUT(std::find(mesh_ids.begin(), mesh_ids.end(), id) != mesh_ids.end(),
+                             "Flow functionals/Force boundary ids: the fluid mesh has no "
+                             "boundary id " +
+                               std::to_string(id));
+          body_force = std::make_unique<BodyForce<dim>>(ids,
+                                                        fluid_parameters.density,
+                                                        flow_functionals.reference_velocity,
+                                                        flow_functionals.reference_length);
+          std::string names;
+          for (const auto id : ids)
+            names += "boundary " + std::to_string(id) + " + ";
+          pcout << "  body force (body_force.csv): " << names
+                << "the immersed solid; coefficients 2 F / (rho U^2 L) with U = "
+                << flow_functionals.reference_velocity
+                << ", L = " << flow_functionals.reference_length << "\n";
+        }
+      const auto body_csv =
+        output.make_table("body_force.csv",
+                          body_force ? body_force->columns() : std::vector<std::string>{"time"},
+                          body_force != nullptr,
+                          scene.resume ? solver.time() :
+                                         std::numeric_limits<double>::quiet_NaN());
+      auto record_body_force = [&]() {
+        if (!body_force)
+          return;
+        TimerOutput::Scope scope(timer, "ifem: quantities of interest");
+        body_row = body_force->evaluate(solver.time(), fluid, solver);
+        body_csv->add_row(body_row);
+      };
+
       std::vector<double> qoi;
       auto                compute_qoi = [&]() {
         TimerOutput::Scope scope(timer, "ifem: quantities of interest");
@@ -482,13 +529,15 @@ namespace ifem
               }
               last_good_step = step;
               record();
+              record_body_force();
               if (ifem_parameters.check_power_identity)
                 mismatch.add(solver);
               if (model.refinement && step < n_steps)
                 if (const unsigned int passes = solver.follow_solid())
                   adaptation.add(fluid, passes);
               if (output.progress_due(step, n_steps))
-                print_progress(step, used_dt, fluid, adaptation, quantities, qoi, wall_clock);
+                print_progress(
+                  step, used_dt, fluid, adaptation, quantities, qoi, body_row, wall_clock);
               if (output.output_due(step, n_steps))
                 write_fields(model, output);
               if (output.checkpoint_due(step, n_steps))
@@ -507,6 +556,8 @@ namespace ifem
         }
 
       quantities.print(pcout, qoi);
+      if (body_force && !body_row.empty())
+        body_force->print(pcout, body_row);
       if (scene.output_interval)
         {
           pcout << "  output in " << output.directory() << ":" << output.series_files("")
@@ -571,6 +622,7 @@ namespace ifem
                                    const AdaptationRecord         &adaptation,
                                    const SolidQuantities<dim>     &quantities,
                                    const std::vector<double>      &qoi,
+                                   const std::vector<double>      &body_row,
                                    const Timer                    &wall_clock)
     {
       pcout << "  step " << std::setw(6) << step << "  t = " << std::scientific
@@ -581,6 +633,14 @@ namespace ifem
         pcout << (c ? ", " : "") << std::setprecision(4) << qoi[1 + dim + c];
       pcout << ")  " << (dim == 2 ? "area" : "volume") << " change = " << std::setprecision(2)
             << quantities.volume_change(qoi) << std::defaultfloat;
+      if (!body_row.empty())
+        {
+          const unsigned int first = 1 + dim * (flow_functionals.force_ids.size() + 1);
+          pcout << "  body F = (";
+          for (unsigned int c = 0; c < dim; ++c)
+            pcout << (c ? ", " : "") << std::setprecision(5) << body_row[first + c];
+          pcout << ")";
+        }
       if (mesh_adaptation.enabled())
         pcout << "  cells "
               << fluid.get_dof_handler().get_triangulation().n_global_active_cells()
@@ -697,8 +757,8 @@ namespace ifem
                 << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size
-                << "; their dense systems: " << stats.capacitance_lu
-                << " LU factorisations, " << stats.capacitance_reference_solves
+                << "; their dense systems: " << stats.capacitance_lu << " LU factorisations, "
+                << stats.capacitance_reference_solves
                 << " solves preconditioned by an earlier one, "
                 << double(stats.capacitance_reference_iterations) /
                      std::max<std::size_t>(stats.capacitance_reference_solves, 1)

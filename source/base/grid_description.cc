@@ -4,6 +4,7 @@
 
 #include <ifem/base/grid_description.h>
 #include <ifem/base/input_error.h>
+#include <ifem/base/long_channel_grid.h>
 #include <ifem/base/parsed_function.h>
 
 #include <fstream>
@@ -30,8 +31,11 @@ namespace ifem
     prm.add_parameter("Generator",
                       generator,
                       "Name of a deal.II GridGenerator function (e.g. hyper_rectangle, "
-                      "subdivided_hyper_rectangle, channel_with_cylinder, hyper_ball). "
-                      "Ignored when a mesh file is given.",
+                      "subdivided_hyper_rectangle, channel_with_cylinder, hyper_ball), or "
+                      "long_channel_with_cylinder (2d): channel_with_cylinder made longer "
+                      "at its outlet, arguments 'length [: shell region width [: shells [: "
+                      "skewness]]]' (Turek-Hron's channel: '2.5'). Ignored when a mesh file "
+                      "is given.",
                       Patterns::Anything());
     prm.add_parameter("Arguments",
                       arguments,
@@ -69,6 +73,59 @@ namespace ifem
 
 
 
+  namespace
+  {
+    /** The grids of ifem's own (not deal.II's GridGenerator) a description may name. */
+    bool
+    make_own_grid(const std::string &section,
+                  const std::string &generator,
+                  const std::string &arguments,
+                  Triangulation<2>  &tria)
+    {
+      if (generator != "long_channel_with_cylinder")
+        return false;
+      const auto          words = Utilities::split_string_list(arguments, ':');
+      std::vector<double> values;
+      try
+        {
+          for (const auto &w : words)
+            values.push_back(Utilities::string_to_double(w));
+        }
+      catch (const std::exception &)
+        {
+          values.clear();
+        }
+      IFEM_CHECK_INPUT(values.size() >= 1 && values.size() <= 4,
+                       section +
+                         "/Arguments: long_channel_with_cylinder takes 'length [: "
+                         "shell region width [: shells [: skewness]]]', not '" +
+                         arguments + "'");
+      IFEM_CHECK_INPUT(values[0] >= 2.2 - 1e-12,
+                       section + "/Arguments: long_channel_with_cylinder's length " + words[0] +
+                         " is shorter than the DFG channel's 2.2");
+      long_channel_with_cylinder(tria,
+                                 values[0],
+                                 values.size() > 1 ? values[1] : 0.03,
+                                 values.size() > 2 ? static_cast<unsigned int>(values[2]) : 2,
+                                 values.size() > 3 ? values[3] : 2.0);
+      return true;
+    }
+
+    template <int dim>
+    bool
+    make_own_grid(const std::string &section,
+                  const std::string &generator,
+                  const std::string &,
+                  Triangulation<dim> &)
+    {
+      IFEM_CHECK_INPUT(generator != "long_channel_with_cylinder",
+                       section + "/Generator: long_channel_with_cylinder is a 2d grid");
+      return false;
+    }
+  } // namespace
+
+
+
   template <int dim>
   void
   GridDescription::create(Triangulation<dim> &tria) const
@@ -92,7 +149,12 @@ namespace ifem
       {
         try
           {
-            GridGenerator::generate_from_name_and_arguments(tria, generator, arguments);
+            if (!make_own_grid(section, generator, arguments, tria))
+              GridGenerator::generate_from_name_and_arguments(tria, generator, arguments);
+          }
+        catch (const InputError &)
+          {
+            throw;
           }
         catch (const ExceptionBase &e)
           {

@@ -28,6 +28,14 @@ namespace ifem
                           reference_length,
                           "L in the force coefficients (DFG: the cylinder diameter).",
                           Patterns::Double(0));
+        prm.add_parameter(
+          "Immersed body force",
+          immersed_body_force,
+          "IFEM scenes: write body_force.csv, every step the force of the fluid on the "
+          "immersed solid, on each of the Force boundary ids, and on all of them together "
+          "(the body the solid is attached to, as Turek-Hron's flag to its cylinder; with no "
+          "ids the solid alone), with the coefficients 2 F / (rho U^2 L) of the whole "
+          "(doc/ifem.md, 'Forces on an immersed body').");
         bound_parameters::add_points(
           prm,
           "Pressure points",

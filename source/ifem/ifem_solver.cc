@@ -423,31 +423,65 @@ namespace ifem
 
 
   template <int dim>
-  void
-  IFEMSolver<dim>::evaluate_identities()
+  Tensor<1, dim>
+  IFEMSolver<dim>::condense_received_force()
   {
-    // b as the fluid's equations receive it
     if (received_force.size() != spread_force.size())
       received_force.reinit(spread_force.locally_owned_elements(),
                             spread_force.get_mpi_communicator());
     received_force = 0;
     fluid.add_condensed(spread_force, 1., received_force);
     received_force.compress(VectorOperation::add);
-    last_power = {force_at_points * velocity_at_points, received_force * owned_solution};
 
-    Tensor<1, dim> solid_sum, fluid_sum;
-    for (unsigned int i = 0; i < force_at_points.size(); ++i)
-      solid_sum[i % dim] += force_at_points[i];
+    Tensor<1, dim>  sum;
     const auto     &nodes = coupling.get_nodes();
     const IndexSet &owned = received_force.locally_owned_elements();
     for (unsigned int J = 0; J < nodes.size(); ++J)
       if (owned.is_element(nodes.dofs[J][0]))
         for (unsigned int c = 0; c < dim; ++c)
-          fluid_sum[c] += received_force[nodes.dofs[J][c]];
+          sum[c] += received_force[nodes.dofs[J][c]];
     const MPI_Comm comm = spread_force.get_mpi_communicator();
     for (unsigned int c = 0; c < dim; ++c)
-      fluid_sum[c] = Utilities::MPI::sum(fluid_sum[c], comm);
+      sum[c] = Utilities::MPI::sum(sum[c], comm);
+    return sum;
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::evaluate_identities()
+  {
+    // b as the fluid's equations receive it
+    const Tensor<1, dim> fluid_sum = condense_received_force();
+    last_power = {force_at_points * velocity_at_points, received_force * owned_solution};
+
+    Tensor<1, dim> solid_sum;
+    for (unsigned int i = 0; i < force_at_points.size(); ++i)
+      solid_sum[i % dim] += force_at_points[i];
     last_momentum = {solid_sum, fluid_sum};
+  }
+
+
+
+  template <int dim>
+  void
+  IFEMSolver<dim>::evaluate_solid_force(const double dt)
+  {
+    // -sum_J b_J: the fluid's reaction to what the solid gives it (the solid's own share on
+    // nodes of prescribed velocity is taken by those boundaries)
+    const Tensor<1, dim> received =
+      parameters.check_power_identity ? last_momentum.second : condense_received_force();
+    // + the rate of change of the artificial fluid's momentum, rho v over the solid
+    Tensor<1, dim> artificial;
+    const double   scale = physics.fluid_density / solid.density() / dt;
+    for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          const auto d = solid.node_dofs(n)[c];
+          artificial[c] += scale * mass[d] * (solid.velocity[d] - old_velocity[d]);
+        }
+    last_solid_force = artificial - received;
   }
 
 
@@ -481,12 +515,15 @@ namespace ifem
       force_at_points.sadd(-1., 1., remainder_at_points);
       immersed_operator->points_to_dofs(force_at_points, force);
     }
-    if (parameters.check_power_identity)
+    if (parameters.check_power_identity || tracking_solid_force)
       {
         // F . (Phi v^{n+1}) and (Phi^T F) . v^{n+1}, before the particles move
         spread_force = 0;
         coupling.spread(force_at_points, spread_force);
-        evaluate_identities();
+        if (parameters.check_power_identity)
+          evaluate_identities();
+        if (tracking_solid_force)
+          evaluate_solid_force(dt);
       }
     update_positions(dt);
     // the next step's tangent: it finds an inverted element now
@@ -506,6 +543,8 @@ namespace ifem
     if (parameters.check_power_identity)
       // F^n . (Phi v^{n+1}) and (Phi^T F^n) . v^{n+1}, before the particles move
       evaluate_identities();
+    if (tracking_solid_force)
+      evaluate_solid_force(dt);
     update_positions(dt);
     // step (2) of the next step: it finds an inverted element now
     compute_interaction_force(dt);
@@ -526,8 +565,9 @@ namespace ifem
     state.force        = force;
     state.tangent_displacement =
       tangent_displacement.size() > 0 ? tangent_displacement : solid.displacement;
-    state.power    = last_power;
-    state.momentum = last_momentum;
+    state.power       = last_power;
+    state.momentum    = last_momentum;
+    state.solid_force = last_solid_force;
     return state;
   }
 
@@ -544,6 +584,7 @@ namespace ifem
     force              = state.force;
     last_power         = state.power;
     last_momentum      = state.momentum;
+    last_solid_force   = state.solid_force;
     solid.time         = fluid.time();
     coupling.move(current_points());
     if (immersed_operator)

@@ -30,3 +30,7 @@ ifem_add_prm_test(NAME taylor_green_bdf2_imex NPROC 2 REL 1e-3)
 # values, 6 and 2 digits); on 2 ranks the same lines
 ifem_add_unit_test(NAME fluid_regrid ABS 1e-12 REL 1e-6 DEBUG)
 ifem_add_unit_test(NAME fluid_regrid NPROC 2 ABS 1e-12 REL 1e-6)
+# --- the Turek-Hron channel: area and boundary lengths against the exact geometry (relative
+# errors printed with one digit; ABS 5e-6 bounds each below 7e-6, the cylinder's measured
+# 2e-6), deal.II's channel at length 2.2 (cell counts), the input errors
+ifem_add_unit_test(NAME long_channel_grid ABS 5e-6 REL 0)

@@ -122,3 +122,11 @@ ifem_add_prm_test(NAME falling_disk_quadrature_short NPROC 2 ABS 1e-10 REL 1e-6)
 ifem_add_script_test(NAME falling_disk_stokes_within LABEL coupled
   COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --set Output/Directory=out --set Output/Interval=0 > run.log && ${_py} ${IFEM_BENCH}/falling_disk_terminal.py out/solid_quantities.csv --t0 0.03 --within 1"
   EXPECT "within 1 % of Eq. 24: yes")
+# The rigid limit of the force on an immersed body (doc/ifem.md, "Forces on an immersed
+# body"): DFG 2D-1's cylinder as an immersed, tethered disk (prm/dfg_2d1_immersed.prm),
+# Mesh adaptation/Levels = 1 and 2 to t = 3; their first-order Richardson value of cD within
+# 1 % of the body-fitted benchmark's 5.5795 (measured -0.2 %; the runs alone +17.4 % and
+# +8.6 %, an error ratio of 2.0; about 160 s)
+ifem_add_script_test(NAME dfg_immersed_within LABEL coupled
+  COMMAND bash -c "${_py} ${IFEM_BENCH}/dfg_immersed.py --ifem ${_ifem} --out out --within 1"
+  EXPECT "within 1 % of DFG 2D-1: yes")

@@ -131,6 +131,7 @@ namespace ifem
                      const AdaptationRecord         &adaptation,
                      const SolidQuantities<dim>     &quantities,
                      const std::vector<double>      &qoi,
+                     const std::vector<double>      &body_row,
                      const Timer                    &wall_clock);
 
       /** Writes the fields of Output/Fields as a record of their series. */
@@ -147,15 +148,16 @@ namespace ifem
                     TimerOutput                    &timer,
                     const unsigned int              n_steps);
 
-      const GridDescription              &fluid_grid;
-      const GridDescription              &solid_grid;
-      const fluid::FluidParameters       &fluid_parameters;
-      fluid::BoundaryConditions<dim>      boundary_conditions;
-      const solid::MaterialParameters    &material_parameters;
-      const solid::SolidParameters       &solid_parameters;
-      const coupling::CouplingParameters &coupling_parameters;
-      const IFEMParameters               &ifem_parameters;
-      const MeshAdaptationParameters     &mesh_adaptation;
+      const GridDescription                 &fluid_grid;
+      const GridDescription                 &solid_grid;
+      const fluid::FluidParameters          &fluid_parameters;
+      fluid::BoundaryConditions<dim>         boundary_conditions;
+      const solid::MaterialParameters       &material_parameters;
+      const solid::SolidParameters          &solid_parameters;
+      const coupling::CouplingParameters    &coupling_parameters;
+      const IFEMParameters                  &ifem_parameters;
+      const MeshAdaptationParameters        &mesh_adaptation;
+      const fluid::FlowFunctionalParameters &flow_functionals;
     };
   } // namespace app
 } // namespace ifem

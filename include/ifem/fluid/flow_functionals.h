@@ -26,6 +26,8 @@ namespace ifem
       double                           reference_velocity = 1;
       double                           reference_length   = 1;
       std::vector<std::vector<double>> pressure_points;
+      /** IFEM scenes: the force on the body of the force ids and the immersed solid. */
+      bool immersed_body_force = false;
     };
 
     /**

@@ -171,6 +171,35 @@ namespace ifem
       return last_momentum;
     }
 
+    /**
+     * From now on every step computes fluid_force_on_solid() (one spread of the step's force
+     * and a sum over the fluid nodes more per step).
+     */
+    void
+    track_fluid_force_on_solid()
+    {
+      tracking_solid_force = true;
+    }
+
+    /**
+     * The force of the fluid on the immersed solid in the last step (zero unless
+     * track_fluid_force_on_solid() was called before it): with the whole box's momentum
+     * balance (doc/ifem.md, "Forces on an immersed body"),
+     *
+     *   F = -sum_J b_J + rho sum_I (m_I / rho_s) (v_I^{n+1} - v_I^n) / dt,
+     *
+     * b the step's spread force as the fluid's equations receive it (the shares of nodes of
+     * prescribed velocity go straight into those boundaries' reactions) and the second term
+     * the rate of change of the momentum of the artificial fluid the solid covers. Added to
+     * the reaction of a boundary the solid is attached to, it is the force on the body
+     * (Turek-Hron's cylinder and flag together).
+     */
+    Tensor<1, dim>
+    fluid_force_on_solid() const
+    {
+      return last_solid_force;
+    }
+
     /** Everything a step starts from (for undoing a step, or a restart). */
     struct State
     {
@@ -183,6 +212,7 @@ namespace ifem
       Vector<double>                            tangent_displacement;
       std::pair<double, double>                 power;    ///< of the step that led here
       std::pair<Tensor<1, dim>, Tensor<1, dim>> momentum; ///< of the step that led here
+      Tensor<1, dim> solid_force; ///< fluid_force_on_solid() of the step that led here
     };
     State
     get_state() const;
@@ -283,9 +313,21 @@ namespace ifem
     std::pair<double, double>                 last_power = {0, 0};
     std::pair<Tensor<1, dim>, Tensor<1, dim>> last_momentum;
 
+    bool           tracking_solid_force = false;
+    Tensor<1, dim> last_solid_force;
+
     /** last_power and last_momentum of F at the points and v^{n+1} (owned_solution). */
     void
     evaluate_identities();
+    /**
+     * received_force: spread_force condensed as the fluid's equations take it; returns its
+     * sum over the fluid nodes per component (collective).
+     */
+    Tensor<1, dim>
+    condense_received_force();
+    /** last_solid_force of the step of length @p dt, from spread_force and the velocities. */
+    void
+    evaluate_solid_force(const double dt);
 
     // the semi-implicit coupling
     std::unique_ptr<ImmersedSolidOperator<dim>> immersed_operator;
