@@ -60,3 +60,8 @@ ifem_add_bench_test(NAME sign_flip_check
 ifem_add_bench_test(NAME semi_implicit_cost
   COMMAND bash ${IFEM_BENCH}/semi_implicit_cost.sh --short
   EXPECT "semi-implicit / explicit per step [0-9.]+ \\([0-9.]+ ms / [0-9.]+ ms\\)")
+# Turek-Hron: the driver and its analysis on a coarse FSI1 start (the fluid a level coarser
+# around the flag, to t = 0.5)
+ifem_add_bench_test(NAME turek_hron
+  COMMAND bash ${IFEM_BENCH}/turek_hron.sh fsi1 --coarse
+  EXPECT "FSI1 at t = 0\\.5" "FSI1 u_y\\(A\\) error [-+0-9.]+ % , drag error [-+0-9.]+ % , wall [0-9]+ s")

@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Turek-Hron FSI1-3 from an IFEM run's output: the displacement of point A and the drag and
+lift of the cylinder and the flag, against the benchmark's values.
+
+Usage: turek_hron.py CASE DIRECTORY [--wall SECONDS]
+
+CASE is fsi1, fsi2 or fsi3; DIRECTORY holds the run's solid_quantities.csv (point 0 of
+Solid/Tracked points is A = (0.6, 0.2)) and body_force.csv (Flow functionals/Immersed body
+force: Fx_body, Fy_body are drag and lift). Displacements are printed in 1e-3 m, forces in
+N/m.
+
+FSI1 is steady: the values of the last row, and how much each changed over the last 10 %
+of the run (a measure of how steady it is). FSI2 and FSI3 oscillate: over the last full
+period of u_y(A) (between its last two maxima) mean = (max + min) / 2 and amplitude = (max -
+min) / 2 of each quantity, and the frequency of u_y and lift (one maximum per period) and of
+u_x and drag (two) from the mean spacing of their maxima in the last three periods. Each is
+compared with Turek and Hron (2006) and, for FSI2/FSI3, with the refined FEATFLOW values
+(../shared/reference/benchmarks.md, sections 4 and 7). The last line is
+  CASE u_y(A) error E % , drag error E % , wall W s
+with the amplitudes' errors against the 2006 values for FSI2/FSI3 (the wall time as given,
+or 'n/a').
+"""
+import argparse
+import csv
+import os
+import sys
+
+# mean, amplitude, frequency; displacements in 1e-3 m
+REFERENCE_2006 = {
+    "fsi1": {"u_x": (0.0227,), "u_y": (0.8209,), "drag": (14.295,), "lift": (0.7638,)},
+    "fsi2": {"u_x": (-14.58, 12.44, 3.8), "u_y": (1.23, 80.6, 2.0),
+             "drag": (208.83, 73.75, 3.8), "lift": (0.88, 234.2, 2.0)},
+    "fsi3": {"u_x": (-2.69, 2.53, 10.9), "u_y": (1.48, 34.38, 5.3),
+             "drag": (457.3, 22.66, 10.9), "lift": (2.22, 149.78, 5.3)},
+}
+REFERENCE_REFINED = {
+    "fsi2": {"u_x": (-14.85, 12.70, 3.86), "u_y": (1.30, 81.6, 1.93),
+             "drag": (215.06, 77.65, None), "lift": (0.61, 237.8, None)},
+    "fsi3": {"u_x": (-2.88, 2.72, 10.93), "u_y": (1.47, 34.99, 5.46),
+             "drag": (460.5, 27.74, None), "lift": (2.50, 153.91, None)},
+}
+A = (0.6, 0.2)
+
+
+def read(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items() if v not in (None, "")}
+                for r in csv.DictReader(f)]
+
+
+def series(directory):
+    solid = read(os.path.join(directory, "solid_quantities.csv"))
+    forces = {r["time"]: r for r in read(os.path.join(directory, "body_force.csv"))}
+    t, values = [], {"u_x": [], "u_y": [], "drag": [], "lift": []}
+    for r in solid:
+        f = forces.get(r["time"])
+        if f is None:
+            continue  # the first row (t = 0) has no force yet
+        t.append(r["time"])
+        values["u_x"].append(1e3 * (r["x(0)"] - A[0]))
+        values["u_y"].append(1e3 * (r["y(0)"] - A[1]))
+        values["drag"].append(f["Fx_body"])
+        values["lift"].append(f["Fy_body"])
+    if not t:
+        sys.exit("turek_hron.py: no rows with both the tip and the force in " + directory)
+    return t, values
+
+
+def maxima(t, v):
+    """Interior local maxima, refined by a parabola through three samples."""
+    peaks = []
+    for i in range(1, len(v) - 1):
+        if v[i] > v[i - 1] and v[i] >= v[i + 1]:
+            a, b, c = v[i - 1], v[i], v[i + 1]
+            d = a - 2 * b + c
+            s = 0.5 * (a - c) / d if d != 0 else 0
+            peaks.append((t[i] + s * (t[i + 1] - t[i]), b - 0.25 * (a - c) * s))
+    return peaks
+
+
+def error(value, reference):
+    return 100 * (value / reference - 1) if reference else float("nan")
+
+
+def steady(case, t, values):
+    t_from = t[-1] - 0.1 * (t[-1] - t[0])
+    i_from = next(i for i, ti in enumerate(t) if ti >= t_from)
+    print("%s at t = %g (change over the last 10 %% of the run, from t = %g):"
+          % (case.upper(), t[-1], t[i_from]))
+    errors = {}
+    for name in ("u_x", "u_y", "drag", "lift"):
+        v, ref = values[name][-1], REFERENCE_2006[case][name][0]
+        change = v - values[name][i_from]
+        errors[name] = error(v, ref)
+        print("  %-5s %12.5g  (change %+.3g)  reference %10.5g  error %+7.2f %%"
+              % (name, v, change, ref, errors[name]))
+    return errors["u_y"], errors["drag"]
+
+
+def periodic(case, t, values):
+    peaks_y = maxima(t, values["u_y"])
+    if len(peaks_y) < 4:
+        sys.exit("turek_hron.py: fewer than four maxima of u_y(A): run longer")
+    t0, t1 = peaks_y[-2][0], peaks_y[-1][0]
+    print("%s over the last period t = %.4f ... %.4f (mean +- amplitude [frequency]):"
+          % (case.upper(), t0, t1))
+    errors = {}
+    for name in ("u_x", "u_y", "drag", "lift"):
+        window = [v for ti, v in zip(t, values[name]) if t0 <= ti <= t1]
+        mean, amplitude = 0.5 * (max(window) + min(window)), 0.5 * (max(window) - min(window))
+        per_period = 1 if name in ("u_y", "lift") else 2
+        start = peaks_y[-4][0]
+        peaks = [p for p in maxima(t, values[name]) if p[0] >= start and p[1] > mean]
+        frequency = ((len(peaks) - 1) / (peaks[-1][0] - peaks[0][0]) if len(peaks) > 1
+                     else float("nan"))
+        line = "  %-5s %10.4g +- %9.4g [%6.3f]" % (name, mean, amplitude, frequency)
+        for label, table in (("2006", REFERENCE_2006), ("refined", REFERENCE_REFINED)):
+            m, a, f = table[case][name]
+            line += ("   %s: amplitude %+6.2f %%, frequency %s" % (
+                label, error(amplitude, a),
+                "%+6.2f %%" % error(frequency, f) if f else "n/a"))
+        if name in ("u_x", "drag"):
+            line += "   (%d maxima per period)" % per_period
+        print(line)
+        errors[name] = error(amplitude, REFERENCE_2006[case][name][1])
+    return errors["u_y"], errors["drag"]
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("case", choices=sorted(REFERENCE_2006))
+    p.add_argument("directory")
+    p.add_argument("--wall", type=float, default=None)
+    a = p.parse_args()
+    t, values = series(a.directory)
+    e_y, e_drag = (steady if a.case == "fsi1" else periodic)(a.case, t, values)
+    wall = "%.0f" % a.wall if a.wall is not None else "n/a"
+    print("%s u_y(A) error %+.2f %% , drag error %+.2f %% , wall %s s"
+          % (a.case.upper(), e_y, e_drag, wall))
+
+
+if __name__ == "__main__":
+    main()
