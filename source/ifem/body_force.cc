@@ -66,19 +66,6 @@ namespace ifem
 
 
   template <int dim>
-  Tensor<1, dim>
-  BodyForce<dim>::total(const std::vector<double> &row) const
-  {
-    const unsigned int first = 1 + dim * (boundary_ids.size() + 1);
-    Tensor<1, dim>     f;
-    for (unsigned int c = 0; c < dim; ++c)
-      f[c] = row[first + c];
-    return f;
-  }
-
-
-
-  template <int dim>
   void
   BodyForce<dim>::print(ConditionalOStream &out, const std::vector<double> &row) const
   {

@@ -42,10 +42,6 @@ namespace ifem
              const fluid::NavierStokes<dim> &fluid,
              const IFEMSolver<dim>          &solver) const;
 
-    /** The force on the whole body in @p row. */
-    Tensor<1, dim>
-    total(const std::vector<double> &row) const;
-
     /** Prints the body's, the boundaries' and the solid's forces of @p row. */
     void
     print(ConditionalOStream &out, const std::vector<double> &row) const;
