@@ -2,7 +2,7 @@
 """Turek-Hron FSI1-3 from an IFEM run's output: the displacement of point A and the drag and
 lift of the cylinder and the flag, against the benchmark's values.
 
-Usage: turek_hron.py CASE DIRECTORY [--wall SECONDS]
+Usage: turek_hron.py CASE DIRECTORY [--wall SECONDS] [--within-drag PERCENT]
 
 CASE is fsi1, fsi2 or fsi3; DIRECTORY holds the run's solid_quantities.csv (point 0 of
 Solid/Tracked points is A = (0.6, 0.2)) and body_force.csv (Flow functionals/Immersed body
@@ -10,7 +10,8 @@ force: Fx_body, Fy_body are drag and lift). Displacements are printed in 1e-3 m,
 N/m.
 
 FSI1 is steady: the values of the last row, and how much each changed over the last 10 %
-of the run (a measure of how steady it is). FSI2 and FSI3 oscillate: over the last full
+of the run (a measure of how steady it is; a change above 0.5 % of the value is flagged
+NOT steady). FSI2 and FSI3 oscillate: over the last full
 period of u_y(A) (between its last two maxima) mean = (max + min) / 2 and amplitude = (max -
 min) / 2 of each quantity, and the frequency of u_y and lift (one maximum per period) and of
 u_x and drag (two) from the mean spacing of their maxima in the last three periods. Each is
@@ -92,15 +93,21 @@ def steady(case, t, values):
         v, ref = values[name][-1], REFERENCE_2006[case][name][0]
         change = v - values[name][i_from]
         errors[name] = error(v, ref)
-        print("  %-5s %12.5g  (change %+.3g)  reference %10.5g  error %+7.2f %%"
-              % (name, v, change, ref, errors[name]))
+        settled = abs(change) <= 0.005 * abs(v)
+        print("  %-5s %12.5g  (change %+.3g)  reference %10.5g  error %+7.2f %%%s"
+              % (name, v, change, ref, errors[name],
+                 "" if settled else "  NOT steady (changed by more than 0.5 %)"))
     return errors["u_y"], errors["drag"]
 
 
 def periodic(case, t, values):
     peaks_y = maxima(t, values["u_y"])
     if len(peaks_y) < 4:
-        sys.exit("turek_hron.py: fewer than four maxima of u_y(A): run longer")
+        print("%s at t = %g: fewer than four maxima of u_y(A), not periodic yet (run longer);"
+              " the last values:" % (case.upper(), t[-1]))
+        for name in ("u_x", "u_y", "drag", "lift"):
+            print("  %-5s %12.5g" % (name, values[name][-1]))
+        return float("nan"), float("nan")
     t0, t1 = peaks_y[-2][0], peaks_y[-1][0]
     print("%s over the last period t = %.4f ... %.4f (mean +- amplitude [frequency]):"
           % (case.upper(), t0, t1))
@@ -131,12 +138,22 @@ def main():
     p.add_argument("case", choices=sorted(REFERENCE_2006))
     p.add_argument("directory")
     p.add_argument("--wall", type=float, default=None)
+    p.add_argument("--within-drag", type=float, default=None, metavar="PERCENT",
+                   help="also print whether the drag's error (the last line's) is within "
+                        "PERCENT of the 2006 value, and exit with status 1 if not")
     a = p.parse_args()
     t, values = series(a.directory)
     e_y, e_drag = (steady if a.case == "fsi1" else periodic)(a.case, t, values)
     wall = "%.0f" % a.wall if a.wall is not None else "n/a"
+    within = None
+    if a.within_drag is not None:
+        within = abs(e_drag) <= a.within_drag
+        print("drag within %g %% of the benchmark: %s" % (a.within_drag,
+                                                         "yes" if within else "no"))
     print("%s u_y(A) error %+.2f %% , drag error %+.2f %% , wall %s s"
           % (a.case.upper(), e_y, e_drag, wall))
+    if within is False:
+        sys.exit(1)
 
 
 if __name__ == "__main__":
