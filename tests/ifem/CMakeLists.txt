@@ -133,17 +133,19 @@ ifem_add_script_test(NAME dfg_immersed_within LABEL coupled
 # Turek-Hron FSI1 (prm/turek_hron_fsi1.prm) a level coarser around the flag (Mesh
 # adaptation/Levels = 1: cells of 0.0125, the flag 1.6 cells thick), to t = 4: the drag of
 # the cylinder and the flag within 10 % of the benchmark's 14.295. This mesh's error is the
-# interface's first-order one: +8.5 % at t = 4 and +8.7 % settled (t = 30), against +3.2 %
+# interface's first-order one: +8.5 % at t = 4 and +8.7 % at t = 10 and 30, against +3.3 %
 # and +1.6 % one and two levels finer (doc/turek_hron.md), so the band is that error and a
-# margin; a wrong body force, inflow or clamp lands outside it. u_y(A) and the lift are
-# printed, not asserted: on this mesh they creep and have not settled by t = 30. About 90 s.
+# margin; a body force without the flag's share (the cylinder alone: 11.08 at t = 4, -22 %)
+# or a wrong inflow lands outside it (the clamp's stiffness does not: 0.3 % from omega = 3e3
+# to 1e5). u_y(A) and the lift are printed, not asserted: on this mesh they creep and have
+# not settled by t = 30. About 2-3 min.
 ifem_add_script_test(NAME turek_hron_fsi1_coarse_within LABEL coupled
   COMMAND bash -c "OUT=out WITHIN_DRAG=10 bash ${IFEM_BENCH}/turek_hron.sh fsi1 --set 'Mesh adaptation/Levels=1' --set 'Time/End time=4'"
   EXPECT "drag within 10 % of the benchmark: yes")
 # A short Turek-Hron FSI2 start (prm/turek_hron_fsi2.prm as shipped: the flag ten times
 # the fluid's density, semi-implicit, to t = 0.01): the coupling's GMRES path and its exact
 # capacitance path agree to 1e-6 relative (measured 1e-9 to 7e-8: the GMRES tolerance), so
-# the heavy solid's inertia term is the same in both. About 20 s.
+# the heavy solid's inertia term is the same in both. About 30 s.
 ifem_add_script_test(NAME turek_hron_fsi2_start LABEL coupled
   COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/solver_paths_agree.py ${_ifem}
     ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi2.prm 0.01
