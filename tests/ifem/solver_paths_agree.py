@@ -25,10 +25,10 @@ extra = sys.argv[4:]
 PATHS = ("gmres", "capacitance")
 
 
-def first_and_last_rows(path):
+def last_row(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return rows[0], rows[-1]
+    return rows[-1]
 
 
 def run(tmp, path):
@@ -39,8 +39,8 @@ def run(tmp, path):
     p = subprocess.run(args, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"{path} failed:\n{p.stdout[-800:]}{p.stderr[-800:]}")
-    _, last = first_and_last_rows(os.path.join(work, "solid_quantities.csv"))
-    _, force = first_and_last_rows(os.path.join(work, "body_force.csv"))
+    last = last_row(os.path.join(work, "solid_quantities.csv"))
+    force = last_row(os.path.join(work, "body_force.csv"))
     return {"time": float(last["time"]),
             "v_x(0)": float(last["vx(0)"]),
             "v_y(0)": float(last["vy(0)"]),
