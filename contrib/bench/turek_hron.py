@@ -13,8 +13,12 @@ FSI1 is steady: the values of the last row, and how much each changed over the l
 of the run (a measure of how steady it is; a change above 0.5 % of the value is flagged
 NOT steady). FSI2 and FSI3 oscillate: over the last full
 period of u_y(A) (between its last two maxima) mean = (max + min) / 2 and amplitude = (max -
-min) / 2 of each quantity, and the frequency of u_y and lift (one maximum per period) and of
-u_x and drag (two) from the mean spacing of their maxima in the last three periods. Each is
+min) / 2 of each quantity, and its frequency: the peak of the discrete Fourier transform over
+the last three periods (near the u_y period's frequency for u_y and lift, twice it for u_x
+and drag). The flag's force has step-to-step spikes while it sweeps the fluid grid, so each
+series is first smoothed by a centred moving average over 1/50 of the period (which lowers
+a sine at twice the frequency by 0.3 %); the spikes' size, the rms of the raw series minus
+the smoothed one, is printed. Each is
 compared with Turek and Hron (2006) and, for FSI2/FSI3, with the refined FEATFLOW values
 (../shared/reference/benchmarks.md, sections 4 and 7). The last line is
   CASE u_y(A) error E % , drag error E % , wall W s
@@ -23,6 +27,7 @@ or 'n/a').
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -100,6 +105,37 @@ def steady(case, t, values):
     return errors["u_y"], errors["drag"]
 
 
+def smoothed(v, half):
+    """Centred moving average over 2 half + 1 samples (fewer at the ends)."""
+    prefix = [0.0]
+    for x in v:
+        prefix.append(prefix[-1] + x)
+    out = []
+    for i in range(len(v)):
+        lo, hi = max(0, i - half), min(len(v), i + half + 1)
+        out.append((prefix[hi] - prefix[lo]) / (hi - lo))
+    return out
+
+
+def dominant_frequency(t, v, f_guess):
+    """The frequency in [0.6, 1.4] f_guess where |DFT of v - mean| peaks (grid of 0.1 %),
+    refined by a parabola through the three largest samples."""
+    mean = sum(v) / len(v)
+    grid = [f_guess * (0.6 + 0.001 * k) for k in range(801)]
+    power = []
+    for f in grid:
+        c = s = 0.0
+        w = 2 * math.pi * f
+        for ti, vi in zip(t, v):
+            c += (vi - mean) * math.cos(w * ti)
+            s += (vi - mean) * math.sin(w * ti)
+        power.append(c * c + s * s)
+    k = max(range(1, len(grid) - 1), key=lambda i: power[i])
+    a, b, c = power[k - 1], power[k], power[k + 1]
+    d = a - 2 * b + c
+    return grid[k] + (0.5 * (a - c) / d if d != 0 else 0) * (grid[1] - grid[0])
+
+
 def periodic(case, t, values):
     peaks_y = maxima(t, values["u_y"])
     if len(peaks_y) < 4:
@@ -109,25 +145,32 @@ def periodic(case, t, values):
             print("  %-5s %12.5g" % (name, values[name][-1]))
         return float("nan"), float("nan")
     t0, t1 = peaks_y[-2][0], peaks_y[-1][0]
-    print("%s over the last period t = %.4f ... %.4f (mean +- amplitude [frequency]):"
-          % (case.upper(), t0, t1))
+    start = peaks_y[-4][0]
+    i_start = next(i for i, ti in enumerate(t) if ti >= start)
+    period = t1 - t0
+    half = max(1, int(round(period / 50 / (t[-1] - t[-2]) / 2)))
+    print("%s over the last period t = %.4f ... %.4f (mean +- amplitude [frequency], "
+          "the frequency over t = %.4f ... %.4f; smoothed over %d samples):"
+          % (case.upper(), t0, t1, start, t1, 2 * half + 1))
     errors = {}
     for name in ("u_x", "u_y", "drag", "lift"):
-        window = [v for ti, v in zip(t, values[name]) if t0 <= ti <= t1]
+        raw = values[name]
+        v = smoothed(raw, half)
+        window = [vi for ti, vi in zip(t, v) if t0 <= ti <= t1]
         mean, amplitude = 0.5 * (max(window) + min(window)), 0.5 * (max(window) - min(window))
+        spikes = math.sqrt(sum((r - vi) ** 2 for ti, r, vi in zip(t, raw, v)
+                               if t0 <= ti <= t1) / len(window))
         per_period = 1 if name in ("u_y", "lift") else 2
-        start = peaks_y[-4][0]
-        peaks = [p for p in maxima(t, values[name]) if p[0] >= start and p[1] > mean]
-        frequency = ((len(peaks) - 1) / (peaks[-1][0] - peaks[0][0]) if len(peaks) > 1
-                     else float("nan"))
+        t_fit = [ti for ti in t[i_start:] if ti <= t1]
+        frequency = dominant_frequency(t_fit, v[i_start:i_start + len(t_fit)],
+                                       per_period / period)
         line = "  %-5s %10.4g +- %9.4g [%6.3f]" % (name, mean, amplitude, frequency)
         for label, table in (("2006", REFERENCE_2006), ("refined", REFERENCE_REFINED)):
             m, a, f = table[case][name]
             line += ("   %s: amplitude %+6.2f %%, frequency %s" % (
                 label, error(amplitude, a),
                 "%+6.2f %%" % error(frequency, f) if f else "n/a"))
-        if name in ("u_x", "drag"):
-            line += "   (%d maxima per period)" % per_period
+        line += "   spikes %.2g rms" % spikes
         print(line)
         errors[name] = error(amplitude, REFERENCE_2006[case][name][1])
     return errors["u_y"], errors["drag"]

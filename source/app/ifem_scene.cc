@@ -563,7 +563,8 @@ namespace ifem
           pcout << "  output in " << output.directory() << ":" << output.series_files("")
                 << " (" << output.max_records() << " records each), solid_quantities.csv\n";
         }
-      print_summary(fluid, solver, mismatch, adaptation, wall_clock, timer, n_steps);
+      print_summary(
+        fluid, solver, mismatch, adaptation, wall_clock, timer, n_steps, n_steps + 1 - first_step);
     }
 
 
@@ -714,7 +715,8 @@ namespace ifem
                                   const AdaptationRecord         &adaptation,
                                   const Timer                    &wall_clock,
                                   TimerOutput                    &timer,
-                                  const unsigned int              n_steps)
+                                  const unsigned int              n_steps,
+                                  const unsigned int              steps_run)
     {
       if (mesh_adaptation.enabled())
         {
@@ -787,7 +789,7 @@ namespace ifem
         }
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
-              << " s, " << std::setprecision(2) << 1e3 * wall_clock.wall_time() / n_steps
+              << " s, " << std::setprecision(2) << 1e3 * wall_clock.wall_time() / std::max(steps_run, 1u)
               << " ms per step" << std::defaultfloat << "\n";
     }
 

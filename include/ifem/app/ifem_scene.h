@@ -138,7 +138,9 @@ namespace ifem
       void
       write_fields(Model &model, SceneOutput<dim> &output) const;
 
-      /** The closing lines: the identities, the semi-implicit solves, the wall time. */
+      /** The closing lines: the identities, the semi-implicit solves, the wall time.
+       * @p n_steps: the run's steps from its start; @p steps_run: those this process took
+       * (fewer after Checkpoint/Resume), which the wall time per step is over. */
       void
       print_summary(const fluid::NavierStokes<dim> &fluid,
                     const IFEMSolver<dim>          &solver,
@@ -146,7 +148,8 @@ namespace ifem
                     const AdaptationRecord         &adaptation,
                     const Timer                    &wall_clock,
                     TimerOutput                    &timer,
-                    const unsigned int              n_steps);
+                    const unsigned int              n_steps,
+                    const unsigned int              steps_run);
 
       const GridDescription                 &fluid_grid;
       const GridDescription                 &solid_grid;
