@@ -68,7 +68,8 @@ def phases(out, directory, which=None):
     fluid = dict(records(directory, "fluid"))
     chosen = ([solid[int(i)] for i in which.split(",")] if which else solid[-4:])
     rows = (len(chosen) + 1) // 2
-    fig, axes = plt.subplots(rows, 2, figsize=(12, 2.6 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, 2, figsize=(11, 2.1 * rows + 0.6), squeeze=False,
+                             layout="constrained")
     for ax, (t, solid_file) in zip(axes.flat, chosen):
         p, c, d = read(directory, fluid[t])
         s_p, s_c, _ = read(directory, solid_file)
@@ -85,7 +86,7 @@ def phases(out, directory, which=None):
         ax.set_title(f"t = {t:.4f} s, tip y = {tip_y:.4f}", fontsize=9)
     for ax in axes.flat[len(chosen):]:
         ax.axis("off")
-    fig.colorbar(im, ax=axes, shrink=0.8, label="vorticity [1/s] (clipped at +-80)")
+    fig.colorbar(im, ax=axes, shrink=0.9, label="vorticity [1/s] (clipped at +-80)")
     fig.suptitle("The flag and the vorticity")
     fig.savefig(out, dpi=110)
 
