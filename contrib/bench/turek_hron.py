@@ -13,9 +13,9 @@ FSI1 is steady: the values of the last row, and how much each changed over the l
 of the run (a measure of how steady it is; a change above 0.5 % of the value is flagged
 NOT steady). FSI2 and FSI3 oscillate: over the last full
 period of u_y(A) (between its last two maxima) mean = (max + min) / 2 and amplitude = (max -
-min) / 2 of each quantity, and its frequency: the peak of the discrete Fourier transform over
-the last three periods (near the u_y period's frequency for u_y and lift, twice it for u_x
-and drag). The flag's force has step-to-step spikes while it sweeps the fluid grid, so each
+min) / 2 of each quantity, and its frequency: that of the sine fitted in least squares over
+the last three periods (searched near the u_y period's frequency for u_y and lift, twice it
+for u_x and drag). The flag's force has step-to-step spikes while it sweeps the fluid grid, so each
 series is first smoothed by a centred moving average over 1/50 of the period (which lowers
 a sine at twice the frequency by 0.3 %); the spikes' size, the rms of the raw series minus
 the smoothed one, is printed. Each is
@@ -118,22 +118,49 @@ def smoothed(v, half):
 
 
 def dominant_frequency(t, v, f_guess):
-    """The frequency in [0.6, 1.4] f_guess where |DFT of v - mean| peaks (grid of 0.1 %),
-    refined by a parabola through the three largest samples."""
-    mean = sum(v) / len(v)
+    """The frequency in [0.6, 1.4] f_guess (grid of 0.1 %) of the sine a + b cos(2 pi f t) +
+    c sin(2 pi f t) that fits v best in least squares (unlike the peak of |DFT|, not biased
+    by the negative frequency's leakage over a window of a few periods), refined by a
+    parabola through the three smallest residuals."""
     grid = [f_guess * (0.6 + 0.001 * k) for k in range(801)]
-    power = []
+    n = len(v)
+    sv, svv = sum(v), sum(x * x for x in v)
+    residual = []
     for f in grid:
-        c = s = 0.0
         w = 2 * math.pi * f
-        for ti, vi in zip(t, v):
-            c += (vi - mean) * math.cos(w * ti)
-            s += (vi - mean) * math.sin(w * ti)
-        power.append(c * c + s * s)
-    k = max(range(1, len(grid) - 1), key=lambda i: power[i])
-    a, b, c = power[k - 1], power[k], power[k + 1]
+        cs = [(math.cos(w * ti), math.sin(w * ti)) for ti in t]
+        sc = sum(c for c, _ in cs)
+        ss = sum(s for _, s in cs)
+        scc = sum(c * c for c, _ in cs)
+        sss = sum(s * s for _, s in cs)
+        scs = sum(c * s for c, s in cs)
+        svc = sum(x * c for x, (c, _) in zip(v, cs))
+        svs = sum(x * s for x, (_, s) in zip(v, cs))
+        # normal equations of (1, cos, sin); residual = |v|^2 - coefficients . right side
+        A = [[n, sc, ss], [sc, scc, scs], [ss, scs, sss]]
+        r = [sv, svc, svs]
+        coefficients = solve3(A, r)
+        residual.append(svv - sum(a * b for a, b in zip(coefficients, r)))
+    k = min(range(1, len(grid) - 1), key=lambda i: residual[i])
+    a, b, c = residual[k - 1], residual[k], residual[k + 1]
     d = a - 2 * b + c
     return grid[k] + (0.5 * (a - c) / d if d != 0 else 0) * (grid[1] - grid[0])
+
+
+def solve3(A, r):
+    """x with A x = r (3 x 3, Cramer's rule)."""
+    def det(m):
+        return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+    d = det(A)
+    x = []
+    for j in range(3):
+        m = [row[:] for row in A]
+        for i in range(3):
+            m[i][j] = r[i]
+        x.append(det(m) / d)
+    return x
 
 
 def periodic(case, t, values):

@@ -65,3 +65,13 @@ ifem_add_bench_test(NAME semi_implicit_cost
 ifem_add_bench_test(NAME turek_hron
   COMMAND bash ${IFEM_BENCH}/turek_hron.sh fsi1 --coarse
   EXPECT "FSI1 at t = 0\\.5" "FSI1 u_y\\(A\\) error [-+0-9.]+ % , drag error [-+0-9.]+ % , wall [0-9]+ s")
+# turek_hron.py's periodic analysis (FSI2/FSI3) on a synthetic series with a known answer
+# (tests/bench/inputs/turek_hron_synthetic.py: the 2006 FSI2 means and amplitudes, u_y and
+# lift at 1.9 Hz, u_x and drag at 3.8 Hz, spikes of +-6 N on the forces): the amplitudes
+# within 0.5 % of the 2006 values, the frequencies to 0.01 % (-5 % from u_y's 2.0)
+ifem_add_bench_test(NAME turek_hron_periodic
+  COMMAND bash -c "${_py} ${CMAKE_CURRENT_SOURCE_DIR}/inputs/turek_hron_synthetic.py && ${_py} ${IFEM_BENCH}/turek_hron.py fsi2 ."
+  EXPECT "u_x +-14\\.58 .*\\[ 3\\.800\\] +2006: amplitude +[-+]0\\.[0-4][0-9] %, frequency +[-+]0\\.00 %"
+         "u_y +1\\.23 .*\\[ 1\\.900\\] +2006: amplitude +[-+]0\\.[0-4][0-9] %, frequency +-5\\.00 %"
+         "drag +208\\.8 .*\\[ 3\\.800\\] +2006: amplitude +[-+]0\\.[0-4][0-9] %, frequency +[-+]0\\.00 %"
+         "lift .*\\[ 1\\.900\\] +2006: amplitude +[-+]0\\.[0-4][0-9] %, frequency +-5\\.00 %")
