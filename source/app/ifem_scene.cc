@@ -563,8 +563,14 @@ namespace ifem
           pcout << "  output in " << output.directory() << ":" << output.series_files("")
                 << " (" << output.max_records() << " records each), solid_quantities.csv\n";
         }
-      print_summary(
-        fluid, solver, mismatch, adaptation, wall_clock, timer, n_steps, n_steps + 1 - first_step);
+      print_summary(fluid,
+                    solver,
+                    mismatch,
+                    adaptation,
+                    wall_clock,
+                    timer,
+                    n_steps,
+                    n_steps + 1 - first_step);
     }
 
 
@@ -789,8 +795,9 @@ namespace ifem
         }
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
-              << " s, " << std::setprecision(2) << 1e3 * wall_clock.wall_time() / std::max(steps_run, 1u)
-              << " ms per step" << std::defaultfloat << "\n";
+              << " s, " << std::setprecision(2)
+              << 1e3 * wall_clock.wall_time() / std::max(steps_run, 1u) << " ms per step"
+              << std::defaultfloat << "\n";
     }
 
 
