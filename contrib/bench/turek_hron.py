@@ -11,16 +11,16 @@ N/m.
 
 FSI1 is steady: the values of the last row, and how much each changed over the last 10 %
 of the run (a measure of how steady it is; a change above 0.5 % of the value is flagged
-NOT steady). FSI2 and FSI3 oscillate: over the last full
-period of u_y(A) (between its last two maxima) mean = (max + min) / 2 and amplitude = (max -
-min) / 2 of each quantity, and its frequency: that of the sine fitted in least squares over
-the last three periods (searched near the u_y period's frequency for u_y and lift, twice it
-for u_x and drag). The flag's force has step-to-step spikes while it sweeps the fluid grid, so each
-series is first smoothed by a centred moving average over 1/50 of the period (which lowers
-a sine at twice the frequency by 0.3 %); the spikes' size, the rms of the raw series minus
-the smoothed one, is printed. Each is
-compared with Turek and Hron (2006) and, for FSI2/FSI3, with the refined FEATFLOW values
-(../shared/reference/benchmarks.md, sections 4 and 7). The last line is
+NOT steady). FSI2 and FSI3 oscillate: over the last full period of u_y(A) (between its
+last two maxima) mean = (max + min) / 2 and amplitude = (max - min) / 2 of each quantity,
+and its frequency: that of the sine fitted in least squares over the last three periods
+(searched near the u_y period's frequency for u_y and lift, twice it for u_x and drag). The
+flag's force has step-to-step spikes while it sweeps the fluid grid, so each series is
+first smoothed by a centred moving average over 1/50 of the period (which lowers a sine at
+twice the frequency by 0.3 %); the spikes' size, the rms of the raw series minus the
+smoothed one, is printed. Each is compared with Turek and Hron (2006) and, for FSI2/FSI3,
+with the refined FEATFLOW values (../shared/reference/benchmarks.md, sections 4 and 7). The
+last line is
   CASE u_y(A) error E % , drag error E % , wall W s
 with the amplitudes' errors against the 2006 values for FSI2/FSI3 (the wall time as given,
 or 'n/a').
