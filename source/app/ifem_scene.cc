@@ -427,6 +427,18 @@ namespace ifem
         adaptation.add(fluid, 0);
       const unsigned int first_step =
         scene.resume ? resume(solver, output, signature, adaptation) + 1 : 1;
+      const unsigned int n_steps =
+        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+      // a checkpoint past the end leaves nothing to run (and no steps to time)
+      if (first_step > n_steps + 1)
+        {
+          std::ostringstream message;
+          message << "Time/End time = " << scene.end_time
+                  << " is before the time of the checkpoint resumed (Checkpoint/Resume), t = "
+                  << solver.time() << " at step " << first_step - 1
+                  << ": nothing to run; set a later End time";
+          throw InputError(message.str());
+        }
 
       {
         std::string names;
@@ -497,8 +509,6 @@ namespace ifem
         output.write_checkpoint(data, signature, step);
       };
 
-      const unsigned int n_steps =
-        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
       if (scene.resume)
         compute_qoi();
       else

@@ -12,6 +12,7 @@ ifem_add_prm_test(NAME leaflet_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)
 ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
+ifem_add_prm_test(NAME restart_past_end SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
 # (J of the inverted cell to 3 digits: it is the value of an exponentially growing
