@@ -771,8 +771,11 @@ namespace ifem
                 << std::fixed << std::setprecision(2)
                 << double(stats.iterations) / std::max(stats.solves, 1u) << " per solve (max "
                 << stats.max_iterations << "), " << stats.factorisations
-                << " factorisations of J + L (" << stats.nonzeros << " non-zeros); "
-                << stats.capacitance_solves << " capacitance solves ("
+                << " factorisations of J + L (" << stats.nonzeros << " non-zeros"
+                << (stats.added_entries > 0 ?
+                      " of J and " + std::to_string(stats.added_entries) + " entries of L" :
+                      std::string())
+                << "); " << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size
                 << "; their dense systems: " << stats.capacitance_lu << " LU factorisations, "

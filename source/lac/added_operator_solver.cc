@@ -15,6 +15,22 @@ namespace ifem
 {
   namespace lac
   {
+    namespace
+    {
+      /** True if the square matrix @p C equals its transpose to 1e-13 of its largest entry. */
+      bool
+      is_symmetric(const SparseMatrix<double> &C)
+      {
+        const double tolerance = 1e-13 * C.linfty_norm();
+        for (unsigned int i = 0; i < C.m(); ++i)
+          for (auto it = C.begin(i); it != C.end(i); ++it)
+            if (std::abs(it->value() - C.el(it->column(), i)) > tolerance)
+              return false;
+        return true;
+      }
+    } // namespace
+
+
     AddedOperatorSolver::AddedOperatorSolver(const AffineConstraints<double> &constraints,
                                              const IndexSet                  &owned,
                                              const IndexSet                  &relevant,
@@ -70,6 +86,7 @@ namespace ifem
         w.reinit(owned, comm);
       factorisation_stale = true;
       coupled_solver.reset(); // the factorisation of the old DoFs' J + L goes
+      coupled_mumps.reset();
       coupled_matrix.clear();
       if (capacitance)
         capacitance->clear();
@@ -189,6 +206,7 @@ namespace ifem
       TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
       Timer              clock;
       coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
+      coupled_mumps.reset();
       // L = P^T C P with P condensed (on every rank), row by row of P: row i of P times
       // row i of C P; each rank adds the rows of L that it owns
       SparseRows P;
@@ -232,32 +250,83 @@ namespace ifem
               add_row(row_dofs[a], row_weights[a]);
           }
       };
-      TrilinosWrappers::SparsityPattern sparsity(owned, owned, relevant, comm);
-      make_sparsity(sparsity);
-      for_each_owned_row([&](const types::global_dof_index row, const double) {
-        sparsity.add_entries(row, columns.begin(), columns.end());
-      });
-      sparsity.compress();
-      coupled_matrix.reinit(sparsity);
-      coupled_matrix.add(1.0, J);
-      for_each_owned_row([&](const types::global_dof_index row, const double weight) {
-        values.resize(CP.size());
-        for (unsigned int b = 0; b < CP.size(); ++b)
-          values[b] = weight * CP[b];
-        coupled_matrix.add(row, columns.size(), columns.data(), values.data(), false);
-      });
-      coupled_matrix.compress(VectorOperation::add);
+      if (package == "Amesos_Mumps")
+        {
+          // MUMPS called directly, on J's entries and L's rows in coordinate form (MUMPS
+          // sums repeated pairs): no merged sparsity pattern and no matrix J + L to build,
+          // which took 0.45-0.65 s of the 1.3 s per factorisation on Turek-Hron FSI2
+          // through Amesos. A symmetric J (IMEX or Stokes) and C give a symmetric J + L:
+          // L D L^T on one triangle, with the AMD ordering (Ordering::amd).
+          const bool symmetric      = MumpsFactorisation::is_symmetric(J) && is_symmetric(C);
+          const Epetra_CrsMatrix &M = J.trilinos_matrix();
+          std::vector<int>        rows_1, columns_1;
+          std::vector<double>     entries;
+          rows_1.reserve(M.NumMyNonzeros());
+          columns_1.reserve(M.NumMyNonzeros());
+          entries.reserve(M.NumMyNonzeros());
+          const auto add = [&](const int row, const int column, const double value) {
+            if (symmetric && column < row)
+              return;
+            rows_1.push_back(row);
+            columns_1.push_back(column);
+            entries.push_back(value);
+          };
+          for (int r = 0; r < M.NumMyRows(); ++r)
+            {
+              int     length      = 0;
+              double *row_entries = nullptr;
+              int    *indices     = nullptr;
+              M.ExtractMyRowView(r, length, row_entries, indices);
+              const int row = M.GRID(r) + 1;
+              for (int k = 0; k < length; ++k)
+                add(row, M.GCID(indices[k]) + 1, row_entries[k]);
+            }
+          const std::size_t n_J = entries.size();
+          for_each_owned_row([&](const types::global_dof_index row, const double weight) {
+            for (unsigned int b = 0; b < CP.size(); ++b)
+              add(row + 1, columns[b] + 1, weight * CP[b]);
+          });
+          statistics_.nonzeros      = J.n_nonzero_elements();
+          statistics_.added_entries = Utilities::MPI::sum(entries.size() - n_J, comm);
+          coupled_mumps             = std::make_unique<MumpsFactorisation>();
+          coupled_mumps->factorise(J,
+                                   std::move(rows_1),
+                                   std::move(columns_1),
+                                   std::move(entries),
+                                   symmetric,
+                                   "J + L",
+                                   MumpsFactorisation::Ordering::amd);
+        }
+      else
+        {
+          // another Amesos package: the matrix J + L assembled
+          TrilinosWrappers::SparsityPattern sparsity(owned, owned, relevant, comm);
+          make_sparsity(sparsity);
+          for_each_owned_row([&](const types::global_dof_index row, const double) {
+            sparsity.add_entries(row, columns.begin(), columns.end());
+          });
+          sparsity.compress();
+          coupled_matrix.reinit(sparsity);
+          coupled_matrix.add(1.0, J);
+          for_each_owned_row([&](const types::global_dof_index row, const double weight) {
+            values.resize(CP.size());
+            for (unsigned int b = 0; b < CP.size(); ++b)
+              values[b] = weight * CP[b];
+            coupled_matrix.add(row, columns.size(), columns.data(), values.data(), false);
+          });
+          coupled_matrix.compress(VectorOperation::add);
 
-      coupled_control = std::make_unique<SolverControl>(1, 0);
-      coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-        *coupled_control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
-      coupled_solver->initialize(coupled_matrix);
+          coupled_control = std::make_unique<SolverControl>(1, 0);
+          coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+            *coupled_control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
+          coupled_solver->initialize(coupled_matrix);
+          statistics_.nonzeros = coupled_matrix.n_nonzero_elements();
+        }
       factorisation_stale = false;
       // (the largest over the ranks: every rank must take the same decisions from it)
       factorisation_time   = Utilities::MPI::max(clock.wall_time(), comm);
       extra_iteration_time = 0;
       ++statistics_.factorisations;
-      statistics_.nonzeros = coupled_matrix.n_nonzero_elements();
     }
 
 
@@ -273,7 +342,7 @@ namespace ifem
       // after a solve whose old factorisation failed, this one does not try it either
       const bool after_failure = last_stale_solve_failed;
       last_stale_solve_failed  = false;
-      if (factorisation_stale || !coupled_solver || after_failure)
+      if (factorisation_stale || !(coupled_solver || coupled_mumps) || after_failure)
         {
           factorise(J);
           fresh = true;
@@ -284,7 +353,10 @@ namespace ifem
         apply_operator(dst, src);
       };
       const auto preconditioner = [&](VectorType &dst, const VectorType &src) {
-        coupled_solver->solve(dst, src);
+        if (coupled_mumps)
+          coupled_mumps->solve(dst, src);
+        else
+          coupled_solver->solve(dst, src);
       };
       // The tolerance is relative to the size of the equations, ||(J + L) x|| at the step's
       // start iterate, not to the right-hand side, which tends to zero as the flow settles

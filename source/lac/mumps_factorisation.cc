@@ -85,24 +85,7 @@ namespace ifem
       n                         = A.m();
       AssertThrow(A.m() == A.n(), ExcMessage("MumpsFactorisation: the matrix is not square"));
 
-      // Symmetric to round-off? A x against A^T x for two fixed vectors (an unsymmetric
-      // matrix would have to be symmetric on both to pass): then MUMPS factorises it as
-      // L D L^T (half the factors) and the inverse is symmetric too
-      {
-        VectorType x(A.locally_owned_domain_indices(), comm), y(x), yt(x);
-        symmetric = true;
-        for (unsigned int k = 1; k <= 2 && symmetric; ++k)
-          {
-            for (const auto i : A.locally_owned_domain_indices())
-              x[i] = std::sin(0.37 * k * i + 0.1) + 0.2 * k;
-            x.compress(VectorOperation::insert);
-            A.vmult(y, x);
-            A.Tvmult(yt, x);
-            const double size = y.l2_norm();
-            yt -= y;
-            symmetric = yt.l2_norm() <= 1e-13 * size;
-          }
-      }
+      symmetric = is_symmetric(A);
 
       // the local rows in coordinate format, 1-based global indices (for the L D L^T one
       // triangle: MUMPS would add the other to it)
@@ -127,11 +110,68 @@ namespace ifem
             }
         }
 
-      row_map  = std::make_unique<Epetra_Map>(M.RowMap());
+      analyse_and_factorise(M.RowMap(), Ordering::automatic);
+    }
+
+
+
+    void
+    MumpsFactorisation::factorise(const TrilinosWrappers::SparseMatrix &layout,
+                                  std::vector<int>                    &&rows_1_,
+                                  std::vector<int>                    &&columns_1_,
+                                  std::vector<double>                 &&values_,
+                                  const bool                            symmetric_,
+                                  const std::string                    &name,
+                                  const Ordering                        ordering)
+    {
+      clear();
+      AssertThrow(layout.m() == layout.n(),
+                  ExcMessage("MumpsFactorisation: the matrix is not square"));
+      AssertThrow(rows_1_.size() == values_.size() && columns_1_.size() == values_.size(),
+                  ExcMessage("MumpsFactorisation: as many row and column indices as values"));
+      what      = name;
+      comm      = layout.get_mpi_communicator();
+      host      = Utilities::MPI::this_mpi_process(comm) == 0;
+      n         = layout.m();
+      symmetric = symmetric_;
+      rows_1    = std::move(rows_1_);
+      columns_1 = std::move(columns_1_);
+      values    = std::move(values_);
+      analyse_and_factorise(layout.trilinos_matrix().RowMap(), ordering);
+    }
+
+
+
+    bool
+    MumpsFactorisation::is_symmetric(const TrilinosWrappers::SparseMatrix &A)
+    {
+      const MPI_Comm comm = A.get_mpi_communicator();
+      VectorType     x(A.locally_owned_domain_indices(), comm), y(x), yt(x);
+      for (unsigned int k = 1; k <= 2; ++k)
+        {
+          for (const auto i : A.locally_owned_domain_indices())
+            x[i] = std::sin(0.37 * k * i + 0.1) + 0.2 * k;
+          x.compress(VectorOperation::insert);
+          A.vmult(y, x);
+          A.Tvmult(yt, x);
+          const double size = y.l2_norm();
+          yt -= y;
+          if (yt.l2_norm() > 1e-13 * size)
+            return false;
+        }
+      return true;
+    }
+
+
+
+    void
+    MumpsFactorisation::analyse_and_factorise(const Epetra_Map &rows, const Ordering ordering)
+    {
+      row_map  = std::make_unique<Epetra_Map>(rows);
       host_map = std::make_unique<Epetra_Map>(static_cast<int>(n),
                                               host ? static_cast<int>(n) : 0,
                                               0,
-                                              M.Comm());
+                                              rows.Comm());
       to_host  = std::make_unique<Epetra_Import>(*host_map, *row_map);
 
       instance                  = std::make_unique<Instance>();
@@ -139,13 +179,15 @@ namespace ifem
       instance->id.par          = 1;                 // the host works too
       instance->id.sym          = symmetric ? 2 : 0; // general symmetric, or unsymmetric
       run(-1, "initialisation");
-      ICNTL(1)             = -1; // no messages: errors are reported through INFOG
-      ICNTL(2)             = -1;
-      ICNTL(3)             = -1;
-      ICNTL(4)             = 0;
-      ICNTL(5)             = 0;  // assembled
-      ICNTL(18)            = 3;  // distributed by rows, as the matrix is
-      ICNTL(14)            = 30; // percent of extra workspace for pivoting
+      ICNTL(1)  = -1; // no messages: errors are reported through INFOG
+      ICNTL(2)  = -1;
+      ICNTL(3)  = -1;
+      ICNTL(4)  = 0;
+      ICNTL(5)  = 0;  // assembled
+      ICNTL(18) = 3;  // distributed by rows, as the matrix is
+      ICNTL(14) = 30; // percent of extra workspace for pivoting
+      if (ordering == Ordering::amd)
+        ICNTL(7) = 0;
       instance->id.n       = static_cast<MUMPS_INT>(n);
       instance->id.nnz_loc = static_cast<MUMPS_INT8>(values.size());
       instance->id.irn_loc = rows_1.data();

@@ -15,6 +15,9 @@
 //   checks against that rule;
 // - the symmetric stencil (no convection) is detected and factorised as L D L^T, with fewer
 //   factor entries, its solve's residual and entries of its inverse checked the same way;
+// - both matrices given in coordinate form with every entry split into two repeated pairs
+//   (the symmetric one by its upper triangle, AMD ordering): the solves' residuals against
+//   the assembled matrices (round-off, printed with one digit), and is_symmetric() on each;
 // - a singular matrix (a zero row) stops with MUMPS's error named.
 // Runs on 1 and 2 ranks against the same output.
 
@@ -251,6 +254,42 @@ main(int argc, char **argv)
            "difference "
         << one_digit(difference / size) << "\n";
   }
+
+  // the matrices given in coordinate form, each entry as two repeated pairs (0.3 and 0.7
+  // of it, as J's entry and L's share of it come to the coupled factorisation), the
+  // symmetric one by its upper triangle with the AMD ordering: MUMPS sums the pairs, so
+  // the solves' residuals against the Trilinos matrices are round-off
+  for (const bool symmetric : {false, true})
+    {
+      TrilinosWrappers::SparseMatrix A_c;
+      build(A_c, owned, comm, false, symmetric ? 0. : 0.4);
+      std::vector<int>    rows_1, columns_1;
+      std::vector<double> values;
+      for (const auto i : owned)
+        for (auto it = A_c.begin(i); it != A_c.end(i); ++it)
+          if (!symmetric || it->column() >= i)
+            for (const double share : {0.3, 0.7})
+              {
+                rows_1.push_back(i + 1);
+                columns_1.push_back(it->column() + 1);
+                values.push_back(share * it->value());
+              }
+      lac::MumpsFactorisation coordinate;
+      coordinate.factorise(A_c,
+                           std::move(rows_1),
+                           std::move(columns_1),
+                           std::move(values),
+                           symmetric,
+                           "the test matrix in coordinate form",
+                           lac::MumpsFactorisation::Ordering::amd);
+      coordinate.solve(x, b);
+      A_c.vmult(r, x);
+      r -= b;
+      out << (symmetric ? "symmetric" : "unsymmetric")
+          << " matrix in coordinate form, repeated pairs (AMD): is_symmetric() "
+          << (lac::MumpsFactorisation::is_symmetric(A_c) ? "yes" : "no")
+          << ", A x = b: relative residual " << one_digit(r.l2_norm() / b.l2_norm()) << "\n";
+    }
 
   // a singular matrix
   {

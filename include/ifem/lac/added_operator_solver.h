@@ -12,6 +12,7 @@
 
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/capacitance_solver.h>
+#include <ifem/lac/mumps_factorisation.h>
 #include <ifem/lac/solve_path_choice.h>
 
 #include <array>
@@ -48,11 +49,16 @@ namespace ifem
       /** What the solves have cost since the solver was made. */
       struct Statistics
       {
-        unsigned int solves                  = 0;
-        unsigned int iterations              = 0; ///< GMRES iterations, all solves
-        unsigned int max_iterations          = 0; ///< of one solve
-        unsigned int factorisations          = 0;
-        std::size_t  nonzeros                = 0; ///< of the last factorised matrix J + L
+        unsigned int solves         = 0;
+        unsigned int iterations     = 0; ///< GMRES iterations, all solves
+        unsigned int max_iterations = 0; ///< of one solve
+        unsigned int factorisations = 0;
+        /** The last factorisation's matrix: with the package Amesos_Mumps (MUMPS called
+         * directly) the non-zeros of J and in added_entries the entries of L given to
+         * MUMPS to sum into it (in one triangle if J + L is symmetric, pairs repeated);
+         * with another package the non-zeros of the merged J + L. */
+        std::size_t  nonzeros                = 0;
+        std::size_t  added_entries           = 0;
         unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
         unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
@@ -176,12 +182,14 @@ namespace ifem
 
       TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
       std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
-      std::unique_ptr<SolverControl>                  coupled_control;
-      bool                               factorisation_stale = true; ///< renew first
-      std::unique_ptr<CapacitanceSolver> capacitance;                ///< for a constant J
-      std::unique_ptr<SolvePathChoice>   path_choice; ///< with SemiImplicitPath::by_cost
-      double                             factorisation_time = 0; ///< wall time of the last one
-      double       extra_iteration_time                     = 0; ///< spent on iterations since
+      /** J + L's factorisation with the package Amesos_Mumps (MUMPS called directly). */
+      std::unique_ptr<MumpsFactorisation> coupled_mumps;
+      std::unique_ptr<SolverControl>      coupled_control;
+      bool                                factorisation_stale = true; ///< renew first
+      std::unique_ptr<CapacitanceSolver>  capacitance;                ///< for a constant J
+      std::unique_ptr<SolvePathChoice>    path_choice; ///< with SemiImplicitPath::by_cost
+      double                              factorisation_time = 0; ///< wall time of the last one
+      double       extra_iteration_time                      = 0; ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
       double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
       bool         last_stale_solve_failed        = false; ///< the next one factorises first

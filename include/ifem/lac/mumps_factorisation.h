@@ -57,6 +57,46 @@ namespace ifem
       void
       factorise(const TrilinosWrappers::SparseMatrix &A, const std::string &what);
 
+      /** The fill-reducing ordering of MUMPS's analysis (its ICNTL(7)). */
+      enum class Ordering
+      {
+        /** MUMPS's choice (PORD with Debian's build). */
+        automatic,
+        /**
+         * Approximate minimum degree: on the Taylor-Hood channel of Turek-Hron FSI2 with
+         * the flag's added operator (36507 DoFs) 4.6e6 factor entries against PORD's 4.8e6,
+         * and a factorisation in 0.47 s against 0.76 s (doc/ifem.md).
+         */
+        amd
+      };
+
+      /**
+       * Analyses and factorises the matrix of the size and row distribution of @p layout
+       * whose entries are given in coordinate form: 1-based global row and column indices
+       * and values, each rank any entries of its own rows, a pair that appears several
+       * times standing for the sum of its values (MUMPS's assembled format sums them), so
+       * that a sum of matrices needs no merged sparsity pattern. A @p symmetric matrix is
+       * given by the entries with column >= row and factorised as L D L^T. The entry
+       * vectors are taken over and kept until the factorisation is released. Only
+       * @p layout's size, communicator and row distribution are used, not its entries.
+       */
+      void
+      factorise(const TrilinosWrappers::SparseMatrix &layout,
+                std::vector<int>                    &&rows_1,
+                std::vector<int>                    &&columns_1,
+                std::vector<double>                 &&values,
+                const bool                            symmetric,
+                const std::string                    &what,
+                const Ordering                        ordering = Ordering::automatic);
+
+      /**
+       * True if @p A is symmetric to round-off, tested on A x against A^T x for two fixed
+       * vectors (2 ||A x - A^T x|| <= 1e-13 ||A x||, each; an unsymmetric matrix would have
+       * to be symmetric on both to pass). Collective.
+       */
+      static bool
+      is_symmetric(const TrilinosWrappers::SparseMatrix &A);
+
       /** Releases the factorisation. */
       void
       clear();
@@ -215,6 +255,13 @@ namespace ifem
       std::vector<double> values;
       double              memory           = 0;
       std::int64_t        n_factor_entries = 0;
+
+      /**
+       * Sets up the maps and MUMPS's instance for the entries held in rows_1, columns_1
+       * and values (symmetric, comm, host, n and what set), analyses and factorises.
+       */
+      void
+      analyse_and_factorise(const Epetra_Map &rows, const Ordering ordering);
     };
   } // namespace lac
 } // namespace ifem
