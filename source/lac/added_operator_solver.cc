@@ -257,7 +257,9 @@ namespace ifem
           // which took 0.45-0.65 s of the 1.3 s per factorisation on Turek-Hron FSI2
           // through Amesos. A symmetric J (IMEX or Stokes) and C give a symmetric J + L:
           // L D L^T on one triangle, with the AMD ordering (Ordering::amd).
-          const bool symmetric      = MumpsFactorisation::is_symmetric(J) && is_symmetric(C);
+          // (C's test on each rank's copy, the answer the same on all: MUMPS's mode is)
+          const bool symmetric = MumpsFactorisation::is_symmetric(J) &&
+                                 Utilities::MPI::min(int(is_symmetric(C)), comm) == 1;
           const Epetra_CrsMatrix &M = J.trilinos_matrix();
           std::vector<int>        rows_1, columns_1;
           std::vector<double>     entries;
