@@ -254,7 +254,7 @@ namespace ifem
         {
           // MUMPS called directly, on J's entries and L's rows in coordinate form (MUMPS
           // sums repeated pairs): no merged sparsity pattern and no matrix J + L to build,
-          // which took 0.45-0.65 s of the 1.3 s per factorisation on Turek-Hron FSI2
+          // which took 0.45-0.69 s of the 1.3-1.4 s per factorisation on Turek-Hron FSI2
           // through Amesos. A symmetric J (IMEX or Stokes) and C give a symmetric J + L:
           // L D L^T on one triangle, with the AMD ordering (Ordering::amd).
           // (C's test on each rank's copy, the answer the same on all: MUMPS's mode is)
