@@ -260,33 +260,18 @@ namespace ifem
           // (C's test on each rank's copy, the answer the same on all: MUMPS's mode is)
           const bool symmetric = MumpsFactorisation::is_symmetric(J) &&
                                  Utilities::MPI::min(int(is_symmetric(C)), comm) == 1;
-          const Epetra_CrsMatrix &M = J.trilinos_matrix();
-          std::vector<int>        rows_1, columns_1;
-          std::vector<double>     entries;
-          rows_1.reserve(M.NumMyNonzeros());
-          columns_1.reserve(M.NumMyNonzeros());
-          entries.reserve(M.NumMyNonzeros());
-          const auto add = [&](const int row, const int column, const double value) {
-            if (symmetric && column < row)
-              return;
-            rows_1.push_back(row);
-            columns_1.push_back(column);
-            entries.push_back(value);
-          };
-          for (int r = 0; r < M.NumMyRows(); ++r)
-            {
-              int     length      = 0;
-              double *row_entries = nullptr;
-              int    *indices     = nullptr;
-              M.ExtractMyRowView(r, length, row_entries, indices);
-              const int row = M.GRID(r) + 1;
-              for (int k = 0; k < length; ++k)
-                add(row, M.GCID(indices[k]) + 1, row_entries[k]);
-            }
+          std::vector<int>    rows_1, columns_1;
+          std::vector<double> entries;
+          MumpsFactorisation::append_entries(J, symmetric, rows_1, columns_1, entries);
           const std::size_t n_J = entries.size();
           for_each_owned_row([&](const types::global_dof_index row, const double weight) {
             for (unsigned int b = 0; b < CP.size(); ++b)
-              add(row + 1, columns[b] + 1, weight * CP[b]);
+              if (!symmetric || columns[b] >= row)
+                {
+                  rows_1.push_back(row + 1);
+                  columns_1.push_back(columns[b] + 1);
+                  entries.push_back(weight * CP[b]);
+                }
           });
           statistics_.nonzeros      = J.n_nonzero_elements();
           statistics_.added_entries = Utilities::MPI::sum(entries.size() - n_J, comm);

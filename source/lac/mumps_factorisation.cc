@@ -87,28 +87,7 @@ namespace ifem
 
       symmetric = is_symmetric(A);
 
-      // the local rows in coordinate format, 1-based global indices (for the L D L^T one
-      // triangle: MUMPS would add the other to it)
-      rows_1.reserve(M.NumMyNonzeros());
-      columns_1.reserve(M.NumMyNonzeros());
-      values.reserve(M.NumMyNonzeros());
-      for (int r = 0; r < M.NumMyRows(); ++r)
-        {
-          int     length  = 0;
-          double *entries = nullptr;
-          int    *indices = nullptr;
-          M.ExtractMyRowView(r, length, entries, indices);
-          const int row = M.GRID(r) + 1;
-          for (int k = 0; k < length; ++k)
-            {
-              const int column = M.GCID(indices[k]) + 1;
-              if (symmetric && column < row)
-                continue;
-              rows_1.push_back(row);
-              columns_1.push_back(column);
-              values.push_back(entries[k]);
-            }
-        }
+      append_entries(A, symmetric, rows_1, columns_1, values);
 
       analyse_and_factorise(M.RowMap(), Ordering::automatic);
     }
@@ -138,6 +117,38 @@ namespace ifem
       columns_1 = std::move(columns_1_);
       values    = std::move(values_);
       analyse_and_factorise(layout.trilinos_matrix().RowMap(), ordering);
+    }
+
+
+
+    void
+    MumpsFactorisation::append_entries(const TrilinosWrappers::SparseMatrix &A,
+                                       const bool                            upper_triangle,
+                                       std::vector<int>                     &rows_1,
+                                       std::vector<int>                     &columns_1,
+                                       std::vector<double>                  &values)
+    {
+      const Epetra_CrsMatrix &M = A.trilinos_matrix();
+      rows_1.reserve(rows_1.size() + M.NumMyNonzeros());
+      columns_1.reserve(columns_1.size() + M.NumMyNonzeros());
+      values.reserve(values.size() + M.NumMyNonzeros());
+      for (int r = 0; r < M.NumMyRows(); ++r)
+        {
+          int     length  = 0;
+          double *entries = nullptr;
+          int    *indices = nullptr;
+          M.ExtractMyRowView(r, length, entries, indices);
+          const int row = M.GRID(r) + 1;
+          for (int k = 0; k < length; ++k)
+            {
+              const int column = M.GCID(indices[k]) + 1;
+              if (upper_triangle && column < row)
+                continue;
+              rows_1.push_back(row);
+              columns_1.push_back(column);
+              values.push_back(entries[k]);
+            }
+        }
     }
 
 

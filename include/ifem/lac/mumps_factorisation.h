@@ -90,6 +90,18 @@ namespace ifem
                 const Ordering                        ordering = Ordering::automatic);
 
       /**
+       * Appends the rows this rank owns of @p A to coordinate lists for factorise(): 1-based
+       * global row and column indices and values; with @p upper_triangle only the entries
+       * with column >= row (a symmetric matrix's input).
+       */
+      static void
+      append_entries(const TrilinosWrappers::SparseMatrix &A,
+                     const bool                            upper_triangle,
+                     std::vector<int>                     &rows_1,
+                     std::vector<int>                     &columns_1,
+                     std::vector<double>                  &values);
+
+      /**
        * True if @p A is symmetric to round-off, tested on A x against A^T x for two fixed
        * vectors (2 ||A x - A^T x|| <= 1e-13 ||A x||, each; an unsymmetric matrix would have
        * to be symmetric on both to pass). Collective.
