@@ -77,15 +77,17 @@ ifem_add_bench_test(NAME turek_hron_periodic
          "lift .*\\[ 1\\.900\\] +2006: amplitude +[-+]0\\.[0-4][0-9] %, frequency +-5\\.00 %")
 # the settling sphere (issue 21): Haberman and Sayre's formula against their exact values
 # (benchmarks.md, section 7: within 0.1 % up to lambda = 0.3, where settling_sphere.py
-# uses it); the scene with the fluid one level finer around the sphere (Levels = 1, 43586
-# DoFs, about 45 s) against the formula within the error that mesh has: measured -29.1 %
-# (doc/three_d.md, where L2 gives -10.5 % and L3 -0.78 %), asserted within 35 %
+# uses it); the first level of the scene's sequence (settling_sphere.sh --coarse: the fluid
+# one level finer around the sphere, 36260 DoFs, the solid Q2 on 7 cells; about 35 s)
+# against the formula within the error that mesh has: measured -3.74 %, of which -2.67 %
+# is the 7-cell ball's volume (doc/three_d.md; levels 2 and 3 give +1.51 % and +1.36 %),
+# asserted within 5 %
 ifem_add_bench_test(NAME settling_sphere_reference
   COMMAND ${_py} ${IFEM_BENCH}/settling_sphere.py --table
   EXPECT "lambda 0\\.1: formula 0\\.7916, exact 0\\.792, difference [-+]0\\.0[0-9]%"
          "lambda 0\\.2: formula 0\\.5953, exact 0\\.595, difference [-+]0\\.0[0-9]%"
          "lambda 0\\.3: formula 0\\.4220, exact 0\\.422, difference [-+]0\\.0[0-9]%")
 ifem_add_bench_test(NAME settling_sphere
-  COMMAND bash -c "WITHIN=35 bash ${IFEM_BENCH}/settling_sphere.sh --coarse"
+  COMMAND bash -c "WITHIN=5 bash ${IFEM_BENCH}/settling_sphere.sh --coarse"
   EXPECT "sphere lambda 0\\.2, U_ref 0\\.00132297, U [0-9.e-]+ \\(extrapolated\\), error [-+0-9.]+ % , wall [0-9]+ s"
-         "within 35 %: yes")
+         "within 5 %: yes")

@@ -151,8 +151,8 @@ ifem_add_script_test(NAME turek_hron_fsi2_start LABEL coupled
   COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/solver_paths_agree.py ${_ifem}
     ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi2.prm 0.01
   EXPECT "agree: yes")
-# 3D (issue 21): the settling sphere of prm/settling_sphere_stokes.prm one level coarser
-# around the sphere, 20 steps from rest: the power and momentum identities at round-off,
+# 3D (issue 21): the settling sphere of prm/settling_sphere_stokes.prm at the first level
+# of its sequence, 20 steps from rest: the power and momentum identities at round-off,
 # the volume conserved, on 1 and 2 ranks (the 2-rank output is the 1-rank one)
 ifem_add_prm_test(NAME settling_sphere_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME settling_sphere_short NPROC 2 ABS 1e-10 REL 1e-6)
