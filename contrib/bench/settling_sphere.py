@@ -21,9 +21,9 @@ subdivided_cylinder: subdivisions : radius : half length) and the sphere's radiu
 Solid grid/Arguments (hyper_ball: centre : radius : ...). A Vertex transformation in
 either grid is refused.
 
-The centroid velocity approaches its terminal value exponentially (the flow across the
-cylinder develops on the viscous time (D/2)^2 rho / (5.78 mu), the first zero of J_0
-squared). The script takes the samples of solid_quantities.csv with t >= t0 (default:
+The centroid velocity approaches its terminal value about exponentially (the flow across
+the cylinder develops on the viscous time (D/2)^2 rho / (5.78 mu), the first zero of J_0
+squared; a soft sphere on coarse levels adds a slower tail, doc/three_d.md). The script takes the samples of solid_quantities.csv with t >= t0 (default:
 half the run) whose centre is at least two diameters D from both ends, and extrapolates
 v(t) = v_inf + A q^t by Aitken's delta-squared rule on three equally spaced samples (the
 last one and two earlier ones; refused unless the ratio of their differences is at most
@@ -31,15 +31,14 @@ last one and two earlier ones; refused unless the ratio of their differences is 
 relative errors; its last line is
     sphere lambda L, U_ref R, U E (extrapolated), error E % [, wall W s]
 --richardson COARSE_DIRECTORY: a run one Mesh adaptation level coarser; the two terminal
-velocities are extrapolated in the mesh size (first order: the interface error halves per
-level), U = 2 U - U_coarse, and the last line is
+velocities are extrapolated in the mesh size assuming first order (the interface error
+halving per level, which the scene's sequence does not show), U = 2 U - U_coarse, and the last line is
     sphere Richardson 2 U_fine - U_coarse: U_ref R, U E, error E % [, wall W s]
 With --within P, one more line says whether the (last) error is within P % (yes/no), and
 the exit status is 1 unless it is. --table: the formula against the exact values.
 """
 import argparse
 import csv
-import math
 import os
 import sys
 
@@ -135,7 +134,7 @@ def terminal_velocity(directory, t0=None):
     s["ratio"] = q
     s["samples"] = [(r["time"], v) for r, v in ((first, v0), (mid, v1), (last, v2))]
     s["last"] = v2
-    s["terminal"] = v2 - (v2 - v1) ** 2 / (v2 - 2 * v1 + v0)
+    s["terminal"] = v2 - (v2 - v1) ** 2 / (v2 - 2 * v1 + v0) if v1 != v0 else v2
     return s
 
 
