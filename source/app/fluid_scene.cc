@@ -208,6 +208,8 @@ namespace ifem
 
       if (options.print_timing)
         {
+          if (fluid_parameters.linear_solver == fluid::LinearSolver::fgmres)
+            pcout << fluid::describe(fluid.fgmres_statistics()) << "\n";
           pcout << "  wall time " << std::fixed << std::setprecision(2)
                 << wall_clock.wall_time() << " s" << std::defaultfloat << "\n";
         }

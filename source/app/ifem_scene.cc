@@ -806,6 +806,9 @@ namespace ifem
                 << " steps (IFEM/Tangent update tolerance = "
                 << ifem_parameters.tangent_update_tolerance << ")\n";
         }
+      // iteration counts differ between library versions: with the timing only
+      if (options.print_timing && fluid.fgmres_statistics().solves > 0)
+        pcout << fluid::describe(fluid.fgmres_statistics()) << "\n";
       if (options.print_timing)
         pcout << "  wall time " << std::fixed << std::setprecision(2) << wall_clock.wall_time()
               << " s, " << std::setprecision(2)

@@ -186,6 +186,7 @@ namespace ifem
           sparsity.compress();
           preconditioner_matrix.reinit(sparsity);
           pressure_laplace_matrix.reinit(sparsity);
+          saddle_point_solver.reinit(locally_owned_dofs, owned_pressure_dofs, mpi_communicator);
         }
 
       system_rhs.reinit(locally_owned_dofs, mpi_communicator);

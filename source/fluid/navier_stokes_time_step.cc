@@ -8,6 +8,7 @@
 #include <ifem/base/input_error.h>
 #include <ifem/fluid/navier_stokes.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -20,6 +21,19 @@ namespace ifem
     {
       using VectorType = TrilinosWrappers::MPI::Vector;
     } // namespace
+
+
+
+    std::string
+    describe(const FGMRESStatistics &statistics)
+    {
+      std::ostringstream line;
+      line << "  fluid FGMRES: " << statistics.solves << " solves, " << std::fixed
+           << std::setprecision(1)
+           << double(statistics.iterations) / std::max(statistics.solves, 1u)
+           << " iterations per solve (max " << statistics.max_iterations << ")";
+      return line.str();
+    }
 
 
 
@@ -47,6 +61,7 @@ namespace ifem
                                          pressure_laplace_matrix,
                                          parameters.density *
                                            factorised_coefficient_for_laplace,
+                                         pressure_laplace_constraints,
                                          modes);
         }
     }
@@ -79,10 +94,12 @@ namespace ifem
                 saddle_point_solver.solve(system_matrix,
                                           update,
                                           rhs,
-                                          pressure_laplace_constraints,
-                                          owned_pressure_dofs,
                                           parameters.max_linear_iterations,
                                           parameters.linear_relative_tolerance);
+              ++fgmres_counts.solves;
+              fgmres_counts.iterations += last_linear_iterations;
+              fgmres_counts.max_iterations =
+                std::max(fgmres_counts.max_iterations, last_linear_iterations);
             }
           catch (const SolverControl::NoConvergence &e)
             {

@@ -8,22 +8,28 @@ namespace ifem
   {
     BlockTriangularPreconditioner::BlockTriangularPreconditioner(
       const TrilinosWrappers::SparseMatrix    &system_matrix,
-      const TrilinosWrappers::PreconditionAMG &amg,
+      const BlockExtraction                   &blocks,
+      const TrilinosWrappers::PreconditionAMG &velocity_amg,
+      const TrilinosWrappers::PreconditionAMG &mass_amg,
       const TrilinosWrappers::PreconditionAMG *laplace_amg,
-      const AffineConstraints<double>         &laplace_constraints,
+      const std::vector<unsigned int>         &laplace_zero,
       const double                             laplace_coefficient,
-      const IndexSet                          &owned_pressure_dofs,
       const IndexSet                          &owned_dofs,
       const MPI_Comm                           comm)
       : system_matrix(system_matrix)
-      , amg(amg)
+      , blocks(blocks)
+      , velocity_amg(velocity_amg)
+      , mass_amg(mass_amg)
       , laplace_amg(laplace_amg)
-      , laplace_constraints(laplace_constraints)
+      , laplace_zero(laplace_zero)
       , laplace_coefficient(laplace_coefficient)
-      , owned_pressure_dofs(owned_pressure_dofs)
-      , tmp(owned_dofs, comm)
-      , tmp2(owned_dofs, comm)
-      , tmp3(owned_dofs, comm)
+      , full(owned_dofs, comm)
+      , full_product(owned_dofs, comm)
+      , r_p(blocks.owned(BlockExtraction::pressure), comm)
+      , z_p(blocks.owned(BlockExtraction::pressure), comm)
+      , t_p(blocks.owned(BlockExtraction::pressure), comm)
+      , r_u(blocks.owned(BlockExtraction::velocity), comm)
+      , z_u(blocks.owned(BlockExtraction::velocity), comm)
     {
     }
 
@@ -33,30 +39,37 @@ namespace ifem
     BlockTriangularPreconditioner::vmult(VectorType &dst, const VectorType &src) const
     {
       // pressure part: z_p = -(mu + gamma) M_p^{-1} r_p - (rho a0/dt) L_p^{-1} r_p
-      tmp = 0;
-      for (const auto i : owned_pressure_dofs)
-        tmp(i) = src(i);
-      tmp.compress(VectorOperation::insert);
-      amg.vmult(dst, tmp);
+      blocks.gather(src, BlockExtraction::pressure, r_p);
+      mass_amg.vmult(z_p, r_p);
       if (laplace_amg)
         {
-          laplace_amg->vmult(tmp3, tmp);
-          laplace_constraints.set_zero(tmp3);
+          laplace_amg->vmult(t_p, r_p);
+          double *t = t_p.begin();
+          for (const unsigned int k : laplace_zero)
+            t[k] = 0;
+          z_p.add(laplace_coefficient, t_p);
         }
-      tmp = 0;
-      for (const auto i : owned_pressure_dofs)
-        tmp(i) = -dst(i) - (laplace_amg ? laplace_coefficient * tmp3(i) : 0.0);
-      tmp.compress(VectorOperation::insert);
-      // velocity part: r_u - B^T z_p
-      system_matrix.vmult(tmp2, tmp);
-      tmp2.sadd(-1.0, 1.0, src);
-      for (const auto i : owned_pressure_dofs)
-        tmp2(i) = 0;
-      tmp2.compress(VectorOperation::insert);
-      amg.vmult(dst, tmp2);
-      for (const auto i : owned_pressure_dofs)
-        dst(i) = tmp(i);
-      dst.compress(VectorOperation::insert);
+      z_p *= -1;
+      // velocity part: z_u = A^{-1} (r_u - B^T z_p), B^T z_p from K [0; z_p]
+      full = 0;
+      blocks.scatter(z_p, BlockExtraction::pressure, full);
+      system_matrix.vmult(full_product, full);
+      full_product.sadd(-1.0, 1.0, src);
+      blocks.gather(full_product, BlockExtraction::velocity, r_u);
+      velocity_amg.vmult(z_u, r_u);
+      blocks.scatter(z_u, BlockExtraction::velocity, dst);
+      blocks.scatter(z_p, BlockExtraction::pressure, dst);
+    }
+
+
+
+    void
+    SaddlePointSolver::reinit(const IndexSet &owned_dofs,
+                              const IndexSet &owned_pressure_dofs,
+                              const MPI_Comm  comm)
+    {
+      clear();
+      blocks = std::make_unique<BlockExtraction>(owned_dofs, owned_pressure_dofs, comm);
     }
 
 
@@ -65,27 +78,43 @@ namespace ifem
     SaddlePointSolver::initialize(const TrilinosWrappers::SparseMatrix &preconditioner_matrix,
                                   const TrilinosWrappers::SparseMatrix &pressure_laplace_matrix,
                                   const double                          coefficient,
+                                  const AffineConstraints<double>      &laplace_constraints,
                                   const std::vector<std::vector<bool>> &constant_modes)
     {
+      AssertThrow(blocks, ExcMessage("SaddlePointSolver::initialize before reinit"));
+      // A: the velocity components' constant modes; not symmetric with Newton's convection
+      blocks->extract(preconditioner_matrix, BlockExtraction::velocity, velocity_matrix);
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = false;
       data.higher_order_elements = true;
       data.smoother_sweeps       = 2;
       data.aggregation_threshold = 0.02;
-      data.constant_modes        = constant_modes;
-      amg                        = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      amg->initialize(preconditioner_matrix, data);
+      data.constant_modes = blocks->restrict_modes(constant_modes, BlockExtraction::velocity);
+      velocity_amg        = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      velocity_amg->initialize(velocity_matrix, data);
+
+      blocks->extract(preconditioner_matrix, BlockExtraction::pressure, mass_matrix);
+      TrilinosWrappers::PreconditionAMG::AdditionalData mass_data;
+      mass_data.elliptic = false;
+      mass_amg           = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      mass_amg->initialize(mass_matrix, mass_data);
+
       laplace_coefficient = coefficient;
       if (coefficient != 0)
         {
-          if (!laplace_amg) // L_p and M_u do not change with the step
+          if (!laplace_amg) // L_p does not change with the step
             {
+              blocks->extract(pressure_laplace_matrix,
+                              BlockExtraction::pressure,
+                              laplace_matrix);
               TrilinosWrappers::PreconditionAMG::AdditionalData ldata;
-              ldata.elliptic              = true;
-              ldata.higher_order_elements = true;
-              ldata.constant_modes        = constant_modes;
-              laplace_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-              laplace_amg->initialize(pressure_laplace_matrix, ldata);
+              ldata.elliptic = true;
+              laplace_amg    = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+              laplace_amg->initialize(laplace_matrix, ldata);
+              laplace_zero =
+                blocks->pressure_positions_where([&](const types::global_dof_index i) {
+                  return laplace_constraints.is_constrained(i);
+                });
             }
         }
       else
@@ -97,9 +126,15 @@ namespace ifem
     void
     SaddlePointSolver::clear()
     {
-      amg.reset();
+      velocity_amg.reset();
+      mass_amg.reset();
       laplace_amg.reset();
+      velocity_matrix.clear();
+      mass_matrix.clear();
+      laplace_matrix.clear();
+      laplace_zero.clear();
       laplace_coefficient = 0;
+      blocks.reset();
     }
 
 
@@ -108,19 +143,18 @@ namespace ifem
     SaddlePointSolver::solve(const TrilinosWrappers::SparseMatrix &K,
                              VectorType                           &x,
                              const VectorType                     &b,
-                             const AffineConstraints<double>      &laplace_constraints,
-                             const IndexSet                       &owned_pressure_dofs,
                              const unsigned int                    max_iterations,
                              const double                          relative_tolerance) const
     {
       SolverControl            control(max_iterations, relative_tolerance * b.l2_norm());
       SolverFGMRES<VectorType> solver(control, SolverFGMRES<VectorType>::AdditionalData(100));
       BlockTriangularPreconditioner preconditioner(K,
-                                                   *amg,
+                                                   *blocks,
+                                                   *velocity_amg,
+                                                   *mass_amg,
                                                    laplace_amg.get(),
-                                                   laplace_constraints,
+                                                   laplace_zero,
                                                    laplace_coefficient,
-                                                   owned_pressure_dofs,
                                                    b.locally_owned_elements(),
                                                    b.get_mpi_communicator());
       x = 0;

@@ -13,6 +13,8 @@ ifem_add_prm_test(NAME taylor_green_bdf2_newton REL 1e-3)
 ifem_add_prm_test(NAME taylor_green_be_oseen REL 1e-3)
 # --- fluid: the iterative solver reproduces the direct solver's errors ----------------------
 ifem_add_prm_test(NAME taylor_green_fgmres REL 1e-3 DEBUG)
+# ... on 2 ranks: the blocks of the preconditioner renumbered across ranks (the same errors)
+ifem_add_prm_test(NAME taylor_green_fgmres NPROC 2 REL 1e-3 DEBUG)
 # --- fluid: boundary conditions and body force on exact (polynomial) solutions -----------
 # The errors are round-off: compared with an absolute tolerance of 1e-10 (H1: 1e-8, set by
 # FunctionParser's finite-difference gradients of the exact solution).

@@ -156,3 +156,6 @@ ifem_add_script_test(NAME turek_hron_fsi2_start LABEL coupled
 # the volume conserved, on 1 and 2 ranks (the 2-rank output is the 1-rank one)
 ifem_add_prm_test(NAME settling_sphere_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME settling_sphere_short NPROC 2 ABS 1e-10 REL 1e-6)
+# ... and its first 10 steps with the iterative solver: the output of the direct solver
+# (the velocity to 5 digits, REL 1e-6; the round-off y, z and identity lines, ABS 1e-10)
+ifem_add_prm_test(NAME settling_sphere_fgmres ABS 1e-10 REL 1e-6)

@@ -32,12 +32,27 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string>
 #include <unordered_set>
 
 namespace ifem
 {
   namespace fluid
   {
+    /** Counts of the FGMRES path's linear solves over a run. */
+    struct FGMRESStatistics
+    {
+      unsigned int solves         = 0;
+      unsigned int iterations     = 0; ///< summed over the solves
+      unsigned int max_iterations = 0;
+    };
+
+    /** "  fluid FGMRES: N solves, I iterations per solve (max M)", a summary line. */
+    std::string
+    describe(const FGMRESStatistics &statistics);
+
+
+
     /**
      * Incompressible Navier-Stokes on a fixed Eulerian mesh with the Taylor-Hood pair
      * Q(k)^dim x Q(k-1):
@@ -232,6 +247,13 @@ namespace ifem
       linear_iterations() const
       {
         return last_linear_iterations;
+      }
+
+      /** Counts of the FGMRES path's solves over the run (all 0 with the direct solver). */
+      const FGMRESStatistics &
+      fgmres_statistics() const
+      {
+        return fgmres_counts;
       }
 
       /**
@@ -429,7 +451,8 @@ namespace ifem
       std::unique_ptr<SolverControl>                  direct_control;
       lac::SaddlePointSolver                          saddle_point_solver; ///< FGMRES path
       double factorised_coefficient_for_laplace = 0; ///< a0/dt of the Cahouet-Chabard term
-      unsigned int last_linear_iterations       = 0;
+      unsigned int     last_linear_iterations   = 0;
+      FGMRESStatistics fgmres_counts;
 
       double       current_time           = 0;
       double       last_cfl               = 0; ///< of the last IMEX step
@@ -447,8 +470,9 @@ namespace ifem
       TrilinosWrappers::MPI::Vector        normalised_solution;   ///< ghosted, pressure mean 0
       const TrilinosWrappers::MPI::Vector *nodal_force = nullptr; ///< set_nodal_force()
 
-      const lac::AddedOperator                       *added_operator = nullptr;
-      std::unique_ptr<lac::AddedOperatorSolver>       added_solver; ///< from the first operator set on (kept over regrids)
+      const lac::AddedOperator *added_operator = nullptr;
+      std::unique_ptr<lac::AddedOperatorSolver>
+        added_solver; ///< from the first operator set on (kept over regrids)
       mutable std::unique_ptr<DataPostprocessor<dim>> vorticity_postprocessor;
       mutable Vector<float>                           subdomain_indicator;
 

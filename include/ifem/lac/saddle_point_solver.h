@@ -7,6 +7,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <ifem/lac/block_extraction.h>
+
 #include <memory>
 #include <vector>
 
@@ -25,10 +27,9 @@ namespace ifem
      *   -S~^{-1} = (mu + gamma) M_p^{-1} + (rho a0 / dt) L_p^{-1}
      *
      * (the second term only for transient steps; for the steady equations it is the
-     * pressure mass matrix alone). A^{-1} and M_p^{-1} are one AMG cycle on the
-     * block-diagonal diag(A, M_p / (mu + gamma)), whose blocks do not couple; L_p^{-1} is one
-     * AMG cycle on diag(M_u, L_p), L_p the pressure Laplacian with p = 0 where the velocity
-     * is not prescribed (@p laplace_constraints).
+     * pressure mass matrix alone). A^{-1}, M_p^{-1} and L_p^{-1} are one AMG cycle each, on
+     * the blocks alone in their own numbering (BlockExtraction): L_p the pressure Laplacian
+     * with p = 0 where the velocity is not prescribed.
      */
     class BlockTriangularPreconditioner
     {
@@ -36,38 +37,43 @@ namespace ifem
       using VectorType = TrilinosWrappers::MPI::Vector;
 
       /**
-       * @p laplace_amg: nullptr for the steady equations; @p laplace_coefficient: rho a0/dt.
-       * All references must outlive this object.
+       * @p velocity_amg: of A; @p mass_amg: of M_p / (mu + gamma); @p laplace_amg: of L_p,
+       * nullptr for the steady equations, @p laplace_coefficient its factor rho a0/dt and
+       * @p laplace_zero the positions in the pressure block where L_p^{-1} r is 0. All
+       * references must outlive this object.
        */
       BlockTriangularPreconditioner(const TrilinosWrappers::SparseMatrix    &system_matrix,
-                                    const TrilinosWrappers::PreconditionAMG &amg,
+                                    const BlockExtraction                   &blocks,
+                                    const TrilinosWrappers::PreconditionAMG &velocity_amg,
+                                    const TrilinosWrappers::PreconditionAMG &mass_amg,
                                     const TrilinosWrappers::PreconditionAMG *laplace_amg,
-                                    const AffineConstraints<double> &laplace_constraints,
-                                    const double                     laplace_coefficient,
-                                    const IndexSet                  &owned_pressure_dofs,
-                                    const IndexSet                  &owned_dofs,
-                                    const MPI_Comm                   comm);
+                                    const std::vector<unsigned int>         &laplace_zero,
+                                    const double    laplace_coefficient,
+                                    const IndexSet &owned_dofs,
+                                    const MPI_Comm  comm);
 
       void
       vmult(VectorType &dst, const VectorType &src) const;
 
     private:
       const TrilinosWrappers::SparseMatrix    &system_matrix;
-      const TrilinosWrappers::PreconditionAMG &amg;
+      const BlockExtraction                   &blocks;
+      const TrilinosWrappers::PreconditionAMG &velocity_amg;
+      const TrilinosWrappers::PreconditionAMG &mass_amg;
       const TrilinosWrappers::PreconditionAMG *laplace_amg;
-      const AffineConstraints<double>         &laplace_constraints;
+      const std::vector<unsigned int>         &laplace_zero;
       const double                             laplace_coefficient;
-      const IndexSet                          &owned_pressure_dofs;
-      mutable VectorType                       tmp, tmp2, tmp3;
+      mutable VectorType                       full, full_product;
+      mutable VectorType                       r_p, z_p, t_p, r_u, z_u;
     };
 
 
 
     /**
-     * FGMRES on a saddle-point system with the BlockTriangularPreconditioner: owns its AMG
-     * hierarchies. initialize() builds the one of diag(A, M_p / (mu + gamma)) anew and that of
-     * diag(M_u, L_p) once per mesh (neither L_p nor M_u changes with the step; clear() when the
-     * mesh does); solve() throws
+     * FGMRES on a saddle-point system with the BlockTriangularPreconditioner: owns the
+     * blocks of its preconditioner and their AMG hierarchies. reinit() once per mesh;
+     * initialize() extracts A and M_p and builds their hierarchies anew, and those of L_p
+     * once per mesh (L_p does not change with the step); solve() throws
      * SolverControl::NoConvergence when FGMRES does not converge.
      */
     class SaddlePointSolver
@@ -76,37 +82,51 @@ namespace ifem
       using VectorType = TrilinosWrappers::MPI::Vector;
 
       /**
+       * For a new mesh: the monolithic owned DoFs and the owned pressure DoFs.
+       * Releases what belonged to the old one.
+       */
+      void
+      reinit(const IndexSet &owned_dofs,
+             const IndexSet &owned_pressure_dofs,
+             const MPI_Comm  comm);
+
+      /**
        * @p preconditioner_matrix diag(A, M_p / (mu + gamma)); @p pressure_laplace_matrix
        * diag(M_u, L_p), used when @p laplace_coefficient (rho a0 / dt) is not 0 (a
-       * transient step); @p constant_modes those of the velocity-pressure element for AMG.
-       * The matrices must outlive the next solve().
+       * transient step), with @p laplace_constraints (p = 0 where the velocity is not
+       * prescribed); @p constant_modes those of the velocity-pressure element.
        */
       void
       initialize(const TrilinosWrappers::SparseMatrix &preconditioner_matrix,
                  const TrilinosWrappers::SparseMatrix &pressure_laplace_matrix,
                  const double                          laplace_coefficient,
+                 const AffineConstraints<double>      &laplace_constraints,
                  const std::vector<std::vector<bool>> &constant_modes);
 
       /**
        * Solves K x = b to @p relative_tolerance ||b|| in at most @p max_iterations; returns
-       * the iterations. @p laplace_constraints: p = 0 where the velocity is not prescribed.
+       * the iterations.
        */
       unsigned int
       solve(const TrilinosWrappers::SparseMatrix &K,
             VectorType                           &x,
             const VectorType                     &b,
-            const AffineConstraints<double>      &laplace_constraints,
-            const IndexSet                       &owned_pressure_dofs,
             const unsigned int                    max_iterations,
             const double                          relative_tolerance) const;
 
-      /** Releases both hierarchies (before the matrices change size: a new mesh). */
+      /** Releases the blocks and the hierarchies (before the matrices change size). */
       void
       clear();
 
     private:
-      std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+      std::unique_ptr<BlockExtraction>                   blocks;
+      TrilinosWrappers::SparseMatrix                     velocity_matrix;
+      TrilinosWrappers::SparseMatrix                     mass_matrix;
+      TrilinosWrappers::SparseMatrix                     laplace_matrix;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> velocity_amg;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> mass_amg;
       std::unique_ptr<TrilinosWrappers::PreconditionAMG> laplace_amg;
+      std::vector<unsigned int>                          laplace_zero;
       double                                             laplace_coefficient = 0;
     };
   } // namespace lac
