@@ -91,3 +91,10 @@ ifem_add_bench_test(NAME settling_sphere
   COMMAND bash -c "WITHIN=5 bash ${IFEM_BENCH}/settling_sphere.sh --coarse"
   EXPECT "sphere lambda 0\\.2, U_ref 0\\.00132297, U [0-9.e-]+ \\(extrapolated\\), error [-+0-9.]+ % , wall [0-9]+ s"
          "within 5 %: yes")
+# ten Cate's sphere (issue 21): the Basset-Boussinesq-Oseen integrator ten_cate.py compares
+# a run's early velocities with, against exact solutions: the exponential without the
+# history term (first order, 4000 steps: within 1e-3), the early-time expansion with it
+# (t = 1e-6: within 5e-4, the history term 5.3e-3) and its step convergence
+ifem_add_bench_test(NAME ten_cate_bbo
+  COMMAND ${_py} ${IFEM_BENCH}/ten_cate.py --check
+  EXPECT "check: yes")

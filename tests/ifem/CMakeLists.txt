@@ -159,3 +159,6 @@ ifem_add_prm_test(NAME settling_sphere_short NPROC 2 ABS 1e-10 REL 1e-6)
 # ... and its first 10 steps with the iterative solver: the output of the direct solver
 # (the velocity to 5 digits, REL 1e-6; the round-off y, z and identity lines, ABS 1e-10)
 ifem_add_prm_test(NAME settling_sphere_fgmres ABS 1e-10 REL 1e-6)
+# ten Cate's E1 (prm/ten_cate_e1.prm), 20 steps of its first level with IMEX convection:
+# the identities at round-off (ABS 1e-10); the velocity history, regression values (REL 1e-6)
+ifem_add_prm_test(NAME ten_cate_e1_start ABS 1e-10 REL 1e-6)
