@@ -292,17 +292,18 @@ namespace ifem
                                                 dt,
                                                 report.bdf2,
                                                 fluid_parameters.direct_solver_package);
-        const double                  rho = fluid_parameters.density;
-        const auto                   &m   = solver.lumped_mass();
-        bound.sign_flip =
-          sign_flip.largest(solid_mode_operator(solid, m, rho, 1, dt * dt / 4, stiffness));
+        const double                  rho        = fluid_parameters.density;
+        const auto                   &m          = solver.lumped_mass();
+        const auto *const             consistent = solver.consistent_inertia_map();
+        bound.sign_flip                          = sign_flip.largest(
+          solid_mode_operator(solid, m, rho, 1, dt * dt / 4, stiffness, consistent));
         bound.sign_flip_limit = ifem_parameters.sign_flip_limit;
         if (!bound.sign_flip_stable())
           {
-            bound.sign_flip_inertia =
-              sign_flip.largest(solid_mode_operator(solid, m, rho, 1, 0, stiffness));
-            bound.sign_flip_elastic =
-              sign_flip.largest(solid_mode_operator(solid, m, rho, 0, dt * dt / 4, stiffness));
+            bound.sign_flip_inertia = sign_flip.largest(
+              solid_mode_operator(solid, m, rho, 1, 0, stiffness, consistent));
+            bound.sign_flip_elastic = sign_flip.largest(
+              solid_mode_operator(solid, m, rho, 0, dt * dt / 4, stiffness, consistent));
           }
       }
       report.points_near_boundary = points_reaching_boundary(coupling, marks);
@@ -315,7 +316,11 @@ namespace ifem
               << " per fluid node spacing " << std::setprecision(4) << model.point_spacing
               << std::defaultfloat
               << "); their forces the L2 projection of the nodal force, the nodes' velocity "
-                 "the L2 projection of theirs\n";
+                 "the L2 projection of theirs; the excess inertia "
+              << (solver.consistent_inertia_map() ?
+                    "the points' own, (rho_s - rho) w_p a_p (IFEM/Inertia mass = consistent)" :
+                    "the nodes' lumped masses' (IFEM/Inertia mass = lumped)")
+              << "\n";
       if (explicit_coupling && !ifem_parameters.allow_unstable_time_step)
         check_explicit_time_step(bound, dt);
       return dt;

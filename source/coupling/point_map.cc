@@ -72,6 +72,25 @@ namespace ifem
 
     template <int dim>
     void
+    PointMap<dim>::mass_vmult(const Vector<double> &nodal_values, Vector<double> &result) const
+    {
+      AssertDimension(nodal_values.size(), dim * n_solid_nodes);
+      result.reinit(dim * n_solid_nodes);
+      Vector<double> component(n_solid_nodes), product(n_solid_nodes);
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          for (unsigned int a = 0; a < n_solid_nodes; ++a)
+            component[a] = nodal_values[dim * a + c];
+          mass.vmult(product, component);
+          for (unsigned int a = 0; a < n_solid_nodes; ++a)
+            result[dim * a + c] = product[a];
+        }
+    }
+
+
+
+    template <int dim>
+    void
     PointMap<dim>::evaluate(const Vector<double> &nodal_values,
                             Vector<double>       &point_values) const
     {

@@ -32,7 +32,8 @@ namespace ifem
                       const double                       rho,
                       const double                       mass_weight,
                       const double                       stiffness_weight,
-                      const SparseMatrix<double>        &stiffness)
+                      const SparseMatrix<double>        &stiffness,
+                      const coupling::PointMap<dim>     *consistent_mass)
   {
     Vector<double> mass = excess_masses(solid, lumped_mass, rho);
     for (auto &m : mass)
@@ -43,6 +44,21 @@ namespace ifem
       for (unsigned int c = 0; c < dim; ++c)
         dof[dim * n + c] = solid.node_dofs(n)[c];
     const double factor = stiffness_weight;
+    if (consistent_mass)
+      {
+        const double scale =
+          mass_weight * std::max(solid.density() - rho, 0.); // (1 - rho/rho_s) rho_s
+        return [consistent_mass, scale, dof, factor, &stiffness](const Vector<double> &x,
+                                                                 Vector<double>       &Gx) {
+          Vector<double> x_dofs(stiffness.n()), Kx(stiffness.m());
+          for (unsigned int i = 0; i < x.size(); ++i)
+            x_dofs[dof[i]] = x[i];
+          stiffness.vmult(Kx, x_dofs);
+          consistent_mass->mass_vmult(x, Gx);
+          for (unsigned int i = 0; i < x.size(); ++i)
+            Gx[i] = scale * Gx[i] + factor * Kx[dof[i]];
+        };
+      }
     return [mass, dof, factor, &stiffness](const Vector<double> &x, Vector<double> &Gx) {
       Vector<double> x_dofs(stiffness.n()), Kx(stiffness.m());
       for (unsigned int i = 0; i < x.size(); ++i)
@@ -110,14 +126,16 @@ namespace ifem
                       const double,
                       const double,
                       const double,
-                      const SparseMatrix<double> &);
+                      const SparseMatrix<double> &,
+                      const coupling::PointMap<2> *);
   template SolidOperator
   solid_mode_operator(const solid::LagrangianSolid<3> &,
                       const Vector<double> &,
                       const double,
                       const double,
                       const double,
-                      const SparseMatrix<double> &);
+                      const SparseMatrix<double> &,
+                      const coupling::PointMap<3> *);
   template ExplicitCouplingBound
   estimate_explicit_coupling_bound<2>(const fluid::NavierStokes<2> &,
                                       const double,

@@ -16,7 +16,11 @@ namespace ifem
       {"capacitance", lac::SemiImplicitPath::capacitance},
       {"gmres", lac::SemiImplicitPath::gmres},
       {"by cost", lac::SemiImplicitPath::by_cost}};
-    const NamedValues<bool> time_step_choices     = {{"given", false}, {"from bound", true}};
+    const NamedValues<bool> time_step_choices = {{"given", false}, {"from bound", true}};
+    const NamedValues<IFEMParameters::InertiaMass> inertia_masses = {
+      {"automatic", IFEMParameters::InertiaMass::automatic},
+      {"lumped", IFEMParameters::InertiaMass::lumped},
+      {"consistent", IFEMParameters::InertiaMass::consistent}};
   } // namespace
 
 
@@ -109,6 +113,19 @@ namespace ifem
         "(doc/ifem.md has its measured effect on the answer). A checkpoint keeps the "
         "displacement K belongs to, so a restart continues with the same K.",
         Patterns::Double(0));
+      inertia_masses.add_parameter(
+        prm,
+        "Inertia mass",
+        inertia_mass,
+        "The mass matrix of the solid's excess inertia -(1 - rho/rho_s) rho_s (a - g) in the "
+        "interaction force (Eq. 23a). lumped: the nodes' masses m_I (the paper's). "
+        "consistent: the mass matrix M = N^T W N of the coupling points, so that what is "
+        "spread is the inertia of the points themselves, -(rho_s - rho) w_p (a_p - g); needs "
+        "Coupling/Points = quadrature. Through the points' L2 projection the lumped masses "
+        "overstate the excess inertia of the solid's short modes (the explicit coupling's "
+        "sign-flip eigenvalue of the paper's disk at 80 cells: 2.22 lumped, 0.98 "
+        "consistent; doc/ifem.md). Gravity's load and a rigid motion's inertia are the same "
+        "either way. automatic: consistent with Points = quadrature, lumped with nodes.");
       prm.add_parameter(
         "Artificial fluid viscous stress",
         artificial_fluid_viscous_stress,
@@ -148,7 +165,8 @@ namespace ifem
         "The explicit coupling is unstable at the given time step when the largest "
         "eigenvalue lambda of Phi^T G Phi w = lambda (c rho M + dt mu A / 2) w, on "
         "divergence-free fluid velocities w, exceeds this limit: G = M_e + dt^2 K / 4 (the "
-        "solid's excess masses (1 - rho/rho_s) m_I and tangent stiffness, at its points), "
+        "solid's excess masses (1 - rho/rho_s) m_I, or that times the consistent mass "
+        "matrix with 'Inertia mass', and tangent stiffness, at its points), "
         "M and A the fluid's mass matrix and Laplacian, c = 1 with backward Euler and 2 with "
         "BDF2. At lambda = 1 the fluid's step has the root z = -1 (a mode that flips sign "
         "every step). Theory gives 1; the stability map agrees to within 1 % "

@@ -23,6 +23,12 @@ namespace ifem
     , timer(timer)
   {
     const MPI_Comm comm = fluid.get_dof_handler().get_communicator();
+    IFEM_CHECK_INPUT(parameters.inertia_mass != IFEMParameters::InertiaMass::consistent ||
+                       coupling.get_point_map(),
+                     "IFEM/Inertia mass: consistent needs Coupling/Points = quadrature (the "
+                     "mass matrix is the coupling points'); use lumped or automatic");
+    consistent_inertia = coupling.get_point_map() &&
+                         parameters.inertia_mass != IFEMParameters::InertiaMass::lumped;
     spread_force.reinit(fluid.locally_owned_dofs_set(), comm);
     owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
     if (parameters.scheme == IFEMParameters::Scheme::semi_implicit)
@@ -320,16 +326,35 @@ namespace ifem
     acceleration -= old_velocity;
     if (dt > 0)
       acceleration /= dt;
+    // with the points' mass matrix, the lumped masses' term is left out here
+    const auto    *point_map = consistent_inertia_map();
+    Vector<double> no_mass;
+    if (point_map)
+      no_mass.reinit(mass.size());
     solid.interaction_force(solid.displacement,
                             solid.velocity,
                             acceleration,
-                            mass,
+                            point_map ? no_mass : mass,
                             physics.gravity,
                             physics.fluid_density,
                             parameters.artificial_fluid_viscous_stress ?
                               physics.fluid_viscosity :
                               0.,
                             force);
+    if (point_map)
+      {
+        // -(1 - rho/rho_s) rho_s M (a - g): the inertia of the coupling points
+        Vector<double> a_minus_g(dim * solid.n_nodes()), inertia;
+        for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+          for (unsigned int c = 0; c < dim; ++c)
+            a_minus_g[dim * n + c] = acceleration[solid.node_dofs(n)[c]] -
+                                     (physics.gravity.empty() ? 0. : physics.gravity[c]);
+        point_map->mass_vmult(a_minus_g, inertia);
+        const double scale = solid.density() - physics.fluid_density;
+        for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+          for (unsigned int c = 0; c < dim; ++c)
+            force[solid.node_dofs(n)[c]] -= scale * inertia[dim * n + c];
+      }
 
     // tethers: F_I += -k_I (x_I - X_I) - c_I v_I, k_I = m_I omega^2, c_I = 2 zeta omega m_I
     const double omega = parameters.tether_frequency;

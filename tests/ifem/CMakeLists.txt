@@ -123,6 +123,27 @@ ifem_add_prm_test(NAME falling_disk_quadrature_short NPROC 2 ABS 1e-10 REL 1e-6)
 ifem_add_script_test(NAME falling_disk_stokes_within LABEL coupled
   COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_stokes.prm --set Output/Directory=out --set Output/Interval=0 > run.log && ${_py} ${IFEM_BENCH}/falling_disk_terminal.py out/solid_quantities.csv --t0 0.03 --within 1"
   EXPECT "within 1 % of Eq. 24: yes")
+# The paper's disk (prm/falling_disk.prm) coupled at the Gauss points of its 80 cells on
+# the fluid mesh one level finer around it, dt = 4e-4 (doc/ifem.md, "Coupling points"):
+# with the nodes' lumped masses as the excess inertia the start-up guard's sign-flip
+# eigenvalue is 2.22 (above the theory's limit 1) and the run, let go, stops unstable after
+# 12 steps (t = 0.0048: the CFL number doubles in the next step, exit status 2); with the
+# points' own inertia (Inertia mass = automatic) the eigenvalue is 0.977 and the 25 steps
+# run (falling_disk_inertia_mass_stability.sh). The guard's prediction checked both ways by
+# the runs themselves; the eigenvalues are regression values.
+ifem_add_script_test(NAME falling_disk_inertia_mass_stability LABEL coupled
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/falling_disk_inertia_mass_stability.sh ${CMAKE_SOURCE_DIR}/prm/falling_disk.prm
+  EXPECT "lumped: exit status 2, lambda = 2.22, last time 0.0048" "consistent: exit status 0, lambda = 0.977, last time 0.01")
+# The paper's disk converged in one run (prm/falling_disk_adaptive.prm: the fluid mesh two
+# levels finer around the disk, Gauss points on its 320 cells, dt = 4e-4) to t = 0.28, past
+# its peak: the peak downward velocity (falling_disk_peak.py) within 0.5 % of 14.41 cm/s,
+# the middle of the extrapolations of an independent sequence, with the nodes as coupling
+# points and the disk refined with the fluid (A2-A4: Aitken 14.389, Richardson of A3 and A4
+# 14.429; doc/ifem.md, "Mesh adaptation"). Measured 14.365 (-0.31 %); the shipped uniform
+# scene is 12.305 (-14.6 %). About 70 s.
+ifem_add_script_test(NAME falling_disk_adaptive_peak LABEL coupled
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_adaptive.prm --set Output/Directory=out --set Output/Interval=0 --set 'Time/End time=0.28' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_peak.py out/solid_quantities.csv --within 0.5"
+  EXPECT "within 0.5 % of the converged peak: yes")
 # The rigid limit of the force on an immersed body (doc/ifem.md, "Forces on an immersed
 # body"): DFG 2D-1's cylinder as an immersed, tethered disk (prm/dfg_2d1_immersed.prm),
 # Mesh adaptation/Levels = 1 and 2 to t = 3; their first-order Richardson value of cD within

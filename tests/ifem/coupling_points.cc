@@ -11,6 +11,10 @@
 //   space);
 // - the transpose: F . to_nodes(v) = to_points(F) . v for pseudo-random F and v, and the
 //   momentum sum_p f_p = sum_a F_a;
+// - the consistent inertia (IFEM/Inertia mass = consistent): the nodal force M A
+//   (mass_vmult) reaches each point as w_p (N A)_p, the inertia of the point itself, for
+//   pseudo-random A; and M 1 is the nodes' lumped masses m_a / rho_s
+//   (LagrangianSolid::lumped_mass()), so gravity loads the nodes as with the lumped masses;
 // - through a CouplingOperator on a Q2 fluid mesh (8 x 8 cells of [0, 1]^2, the RKPM kernel,
 //   1 or 2 ranks): a linear fluid velocity interpolated to the nodes is the field at the
 //   nodes (RKPM reproduces it at the points, the projection returns it), and the power
@@ -212,6 +216,35 @@ main(int argc, char **argv)
             << one_digit(std::abs(F * V - f * v) / std::abs(F * V)) << ", momentum "
             << one_digit(std::max(std::abs(sum_F[0] - sum_f[0]), std::abs(sum_F[1] - sum_f[1])))
             << "\n";
+
+      // the consistent inertia: to_points(M A) = W N A, and M 1 = m / rho_s
+      Vector<double> A(2 * n_nodes), MA, inertia, N_A;
+      for (auto &x : A)
+        x = uniform(random);
+      map.mass_vmult(A, MA);
+      map.to_points(MA, inertia);
+      map.evaluate(A, N_A);
+      double inertia_error = 0, inertia_scale = 0;
+      for (unsigned int p = 0; p < map.n_points(); ++p)
+        for (unsigned int c = 0; c < 2; ++c)
+          {
+            const double expected = map.get_weights()[p] * N_A[2 * p + c];
+            inertia_error = std::max(inertia_error, std::abs(inertia[2 * p + c] - expected));
+            inertia_scale = std::max(inertia_scale, std::abs(expected));
+          }
+      Vector<double> M_unit;
+      map.mass_vmult(unit, M_unit);
+      const Vector<double> lumped    = solid.lumped_mass();
+      double               mass_diff = 0, mass_scale = 0;
+      for (unsigned int a = 0; a < n_nodes; ++a)
+        for (unsigned int c = 0; c < 2; ++c)
+          {
+            const double m = lumped[solid.node_dofs(a)[c]] / material.density;
+            mass_diff      = std::max(mass_diff, std::abs(M_unit[2 * a + c] - m));
+            mass_scale     = std::max(mass_scale, m);
+          }
+      pcout << "    to_points(M A) - w N A: " << one_digit(inertia_error / inertia_scale)
+            << ", M 1 - m / rho_s: " << one_digit(mass_diff / mass_scale) << "\n";
     }
 
   // through the coupling, on a fluid mesh

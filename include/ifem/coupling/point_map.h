@@ -77,6 +77,15 @@ namespace ifem
       void
       to_nodes(const Vector<double> &point_values, Vector<double> &nodal_values) const;
 
+      /**
+       * M U = N^T W N U for the nodal values @p nodal_values (dim per node): the mass matrix
+       * of the points (unit density) applied to each component. With U the nodes'
+       * accelerations, rho_s M U tested through to_points() is rho_s w_p times the
+       * acceleration at each point: the inertia of the points themselves.
+       */
+      void
+      mass_vmult(const Vector<double> &nodal_values, Vector<double> &result) const;
+
       /** The values of the nodal field @p nodal_values at the points: N U. */
       void
       evaluate(const Vector<double> &nodal_values, Vector<double> &point_values) const;

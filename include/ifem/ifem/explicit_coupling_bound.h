@@ -105,7 +105,9 @@ namespace ifem
    * (@p lumped_mass per solid DoF; a solid lighter than the fluid has negative ones, whose
    * explicit force does not drive the mode that flips sign), K the solid's tangent
    * stiffness @p stiffness (per solid DoF, as LagrangianSolid::tangent_stiffness()), which
-   * must outlive the returned operator.
+   * must outlive the returned operator. With @p consistent_mass, M_e is instead
+   * max(1 - rho/rho_s, 0) rho_s M with the mass matrix M of those coupling points (the
+   * inertia evaluated at the points); the map must outlive the operator too.
    */
   template <int dim>
   SolidOperator
@@ -114,5 +116,6 @@ namespace ifem
                       const double                       rho,
                       const double                       mass_weight,
                       const double                       stiffness_weight,
-                      const SparseMatrix<double>        &stiffness);
+                      const SparseMatrix<double>        &stiffness,
+                      const coupling::PointMap<dim>     *consistent_mass = nullptr);
 } // namespace ifem

@@ -22,6 +22,14 @@ namespace ifem
       semi_implicit   ///< F linearised about the start, taken at the new velocity
     };
 
+    /** Which mass matrix carries the solid's excess inertia in the interaction force. */
+    enum class InertiaMass
+    {
+      automatic, ///< consistent with quadrature coupling points, lumped with the nodes
+      lumped,    ///< the nodes' lumped masses m_I (the paper's)
+      consistent ///< the coupling points' mass matrix: the inertia of the points themselves
+    };
+
     /** Declares the entries of "IFEM", each bound to its member. */
     void
     add_parameters(ParameterHandler &prm);
@@ -29,6 +37,8 @@ namespace ifem
     Scheme scheme = Scheme::explicit_force;
     /** How the fluid solves its system with the semi-implicit coupling's operator. */
     lac::AddedOperatorSolve semi_implicit_solve;
+    /** Which mass matrix carries the excess inertia (Inertia mass). */
+    InertiaMass inertia_mass = InertiaMass::automatic;
     /** Subtract the artificial fluid's viscous stress inside the solid (Eq. 23a). */
     bool artificial_fluid_viscous_stress = false;
     /** Tether springs on the nodes of Solid/Fixed boundary ids: k_I = m_I omega^2. */

@@ -139,6 +139,16 @@ namespace ifem
     double
     strain_change(const Vector<double> &u_K) const;
 
+    /**
+     * The coupling points' map whose mass matrix carries the excess inertia, or nullptr when
+     * the lumped masses do.
+     */
+    const coupling::PointMap<dim> *
+    consistent_inertia_map() const
+    {
+      return consistent_inertia ? coupling.get_point_map() : nullptr;
+    }
+
     /** The nodes' lumped masses, per DoF of the solid. */
     const Vector<double> &
     lumped_mass() const
@@ -312,6 +322,9 @@ namespace ifem
     TrilinosWrappers::MPI::Vector             received_force; ///< b condensed (the identities)
     std::pair<double, double>                 last_power = {0, 0};
     std::pair<Tensor<1, dim>, Tensor<1, dim>> last_momentum;
+
+    /** The excess inertia with the coupling points' mass matrix (IFEM/Inertia mass). */
+    bool consistent_inertia = false;
 
     bool           tracking_solid_force = false;
     Tensor<1, dim> last_solid_force;
