@@ -139,8 +139,8 @@ ifem_add_script_test(NAME falling_disk_inertia_mass_stability LABEL coupled
 # its peak: the peak downward velocity (falling_disk_peak.py) within 0.5 % of 14.41 cm/s,
 # the middle of the extrapolations of an independent sequence, with the nodes as coupling
 # points and the disk refined with the fluid (A2-A4: Aitken 14.389, Richardson of A3 and A4
-# 14.429; doc/ifem.md, "Mesh adaptation"). Measured 14.365 (-0.31 %); the shipped uniform
-# scene is 12.305 (-14.6 %). About 70 s.
+# 14.429; doc/ifem.md, "Mesh adaptation"). Measured 14.366 (-0.31 %); the shipped uniform
+# scene is 12.303 (-14.6 %). About 45 s.
 ifem_add_script_test(NAME falling_disk_adaptive_peak LABEL coupled
   COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/falling_disk_adaptive.prm --set Output/Directory=out --set Output/Interval=0 --set 'Time/End time=0.28' > run.log && ${_py} ${IFEM_BENCH}/falling_disk_peak.py out/solid_quantities.csv --within 0.5"
   EXPECT "within 0.5 % of the converged peak: yes")
