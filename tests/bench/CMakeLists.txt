@@ -98,3 +98,11 @@ ifem_add_bench_test(NAME settling_sphere
 ifem_add_bench_test(NAME ten_cate_bbo
   COMMAND ${_py} ${IFEM_BENCH}/ten_cate.py --check
   EXPECT "check: yes")
+# The slice picture's reader (slice_figure.py, issue 21): one step of the settling sphere's
+# first level written as VTU, decoded from deal.II's compressed binary format and sliced at
+# z = 0. Against the scene's geometry: the fluid points fill the cylinder of radius 0.5 and
+# half-length 2.25 (subdivided_cylinder 18 : 0.5 : 2.25), and the plane holds points.
+ifem_add_bench_test(NAME slice_figure
+  COMMAND bash -c "${_ifem} ${CMAKE_SOURCE_DIR}/prm/settling_sphere_stokes.prm --no-timing --set 'Mesh adaptation/Levels=1' --set 'Solid grid/Initial global refinements=0' --set 'Time/End time=2.5e-4' --set Output/Interval=1 --set Output/Directory=out > run.log && ${_py} ${IFEM_BENCH}/slice_figure.py out/fluid_0001.pvtu slice.png --solid out/solid_0001.pvtu --window -0.6 0.6 -0.5 0.5"
+  EXPECT "box x -2\\.25 \\.\\.\\. 2\\.25, y -0\\.5 \\.\\.\\. 0\\.5, z -0\\.5 \\.\\.\\. 0\\.5, max distance from the x axis 0\\.5"
+         "slice\\.png: [0-9]+ points in the plane")
