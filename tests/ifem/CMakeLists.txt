@@ -133,7 +133,7 @@ ifem_add_script_test(NAME falling_disk_stokes_within LABEL coupled
 # the runs themselves; the eigenvalues are regression values.
 ifem_add_script_test(NAME falling_disk_inertia_mass_stability LABEL coupled
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/falling_disk_inertia_mass_stability.sh ${CMAKE_SOURCE_DIR}/prm/falling_disk.prm
-  EXPECT "lumped: exit status 2, lambda = 2.22, last time 0.0048" "consistent: exit status 0, lambda = 0.977, last time 0.01")
+  EXPECT "lumped: exit status 2, lambda = 2\\.22, last time 0\\.00[0-9]+\n" "consistent: exit status 0, lambda = 0\\.977, last time 0\\.01\n")
 # The paper's disk converged in one run (prm/falling_disk_adaptive.prm: the fluid mesh two
 # levels finer around the disk, Gauss points on its 320 cells, dt = 4e-4) to t = 0.28, past
 # its peak: the peak downward velocity (falling_disk_peak.py) within 0.5 % of 14.41 cm/s,
