@@ -105,9 +105,12 @@ namespace ifem
           prm,
           "Linear solver",
           linear_solver,
-          "direct: sparse LU (MUMPS), best below ~1e5 DoFs in 2D; fgmres: "
-          "FGMRES with a block preconditioner (AMG on the velocity block, "
-          "pressure mass matrix for the Schur complement).");
+          "direct: sparse LU (MUMPS), the faster one in 2D and in 3D while the "
+          "matrix stays (doc/three_d.md measures the crossover); fgmres: FGMRES "
+          "with a block-triangular preconditioner, one AMG cycle each on the "
+          "velocity block and, for the Cahouet-Chabard Schur complement, on the "
+          "pressure mass matrix and (transient steps) the pressure Laplacian; its "
+          "iterations stay about flat in the mesh and in dt.");
         prm.add_parameter("Direct solver package",
                           direct_solver_package,
                           "The Amesos package used by the direct solver (the semi-implicit "

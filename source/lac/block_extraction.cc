@@ -5,8 +5,9 @@
 
 #include <ifem/lac/block_extraction.h>
 
-#include <algorithm>
+#include <array>
 #include <cstdlib>
+#include <utility>
 
 namespace ifem
 {
