@@ -18,6 +18,41 @@ namespace ifem
 {
   namespace coupling
   {
+    namespace
+    {
+      /**
+       * True if every active cell of @p tria on every rank is an axis-parallel box whose
+       * cell and faces have the flat manifold: then any MappingQ of the fluid is the
+       * affine map of MappingCartesian.
+       */
+      template <int dim>
+      bool
+      all_cells_cartesian(const Triangulation<dim> &tria, const MPI_Comm comm)
+      {
+        bool cartesian = true;
+        for (const auto &cell : tria.active_cell_iterators())
+          {
+            if (!cartesian)
+              break;
+            if (cell->manifold_id() != numbers::flat_manifold_id)
+              cartesian = false;
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->manifold_id() != numbers::flat_manifold_id)
+                cartesian = false;
+            const BoundingBox<dim> box       = cell->bounding_box();
+            const double           tolerance = 1e-12 * cell->diameter();
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int d = 0; d < dim; ++d)
+                if (std::abs(cell->vertex(v)[d] - box.lower_bound(d)) > tolerance &&
+                    std::abs(cell->vertex(v)[d] - box.upper_bound(d)) > tolerance)
+                  cartesian = false;
+          }
+        return Utilities::MPI::min(int(cartesian), comm) == 1;
+      }
+    } // namespace
+
+
+
     template <int dim>
     CouplingOperator<dim>::CouplingOperator(const DoFHandler<dim>       &dof_handler,
                                             const Mapping<dim>          &mapping,
@@ -27,7 +62,10 @@ namespace ifem
       , communicator(dof_handler.get_communicator())
       , kernel(std::move(kernel_))
       , nodes(make_nodes())
-      , particles(dof_handler.get_triangulation(), mapping, 2 * dim)
+      , cartesian(all_cells_cartesian(dof_handler.get_triangulation(), communicator))
+      , particles(dof_handler.get_triangulation(),
+                  cartesian ? static_cast<const Mapping<dim> &>(cartesian_mapping) : mapping,
+                  2 * dim)
     {
       setup_ranks();
     }
@@ -237,6 +275,15 @@ namespace ifem
           row_offsets.push_back(entries.size());
         }
       throw_on_all_ranks_if_any<RunAborted>(error, communicator);
+
+      node_is_used.assign(nodes.size(), 0);
+      for (const auto &entry : entries)
+        node_is_used[entry.first] = 1;
+      used_nodes.clear();
+      for (unsigned int J = 0; J < node_is_used.size(); ++J)
+        if (node_is_used[J])
+          used_nodes.push_back(J);
+      node_values.resize(dim * nodes.size());
     }
 
 
@@ -247,6 +294,9 @@ namespace ifem
                                        Vector<double>                      &solid_values) const
     {
       ghosted = fluid;
+      for (const unsigned int J : used_nodes)
+        for (unsigned int c = 0; c < dim; ++c)
+          node_values[dim * J + c] = ghosted[nodes.dofs[J][c]];
       Vector<double>  at_particles;
       Vector<double> &values = point_map ? at_particles : solid_values;
       values.reinit(dim * n_particles);
@@ -255,7 +305,7 @@ namespace ifem
           {
             const auto &[J, phi] = entries[k];
             for (unsigned int c = 0; c < dim; ++c)
-              values[dim * row_ids[r] + c] += phi * ghosted[nodes.dofs[J][c]];
+              values[dim * row_ids[r] + c] += phi * node_values[dim * J + c];
           }
       sum_over_ranks(values, communicator);
       if (point_map)
@@ -274,14 +324,20 @@ namespace ifem
       if (point_map)
         point_map->to_points(solid_forces, at_particles);
       const Vector<double> &forces = point_map ? at_particles : solid_forces;
-      writable                     = 0;
+      for (const unsigned int J : used_nodes)
+        for (unsigned int c = 0; c < dim; ++c)
+          node_values[dim * J + c] = 0;
       for (unsigned int r = 0; r < row_ids.size(); ++r)
         for (std::size_t k = row_offsets[r]; k < row_offsets[r + 1]; ++k)
           {
             const auto &[J, phi] = entries[k];
             for (unsigned int c = 0; c < dim; ++c)
-              writable[nodes.dofs[J][c]] += phi * forces[dim * row_ids[r] + c];
+              node_values[dim * J + c] += phi * forces[dim * row_ids[r] + c];
           }
+      writable = 0;
+      for (const unsigned int J : used_nodes)
+        for (unsigned int c = 0; c < dim; ++c)
+          writable[nodes.dofs[J][c]] += node_values[dim * J + c];
       writable.compress(VectorOperation::add);
       fluid_rhs += writable;
     }

@@ -113,8 +113,11 @@ namespace ifem
           "iterations stay about flat in the mesh and in dt.");
         prm.add_parameter("Direct solver package",
                           direct_solver_package,
-                          "The Amesos package used by the direct solver (the semi-implicit "
-                          "coupling's capacitance solve calls MUMPS itself).",
+                          "The direct solver's package. Amesos_Mumps: MUMPS, called directly "
+                          "by the fluid, the start-up guard and the semi-implicit coupling "
+                          "(L D L^T for a symmetric matrix; the AMD ordering in 2D, MUMPS's "
+                          "own, PORD, in 3D: doc/fluid.md); Amesos_Klu, Amesos_Lapack: "
+                          "through Trilinos's Amesos.",
                           Patterns::Selection("Amesos_Mumps|Amesos_Klu|Amesos_Lapack"));
         prm.add_parameter("Linear relative tolerance",
                           linear_relative_tolerance,

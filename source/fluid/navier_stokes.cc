@@ -145,6 +145,7 @@ namespace ifem
       // its matrix in Amesos_Mumps::Destroy), and the Laplace AMG is that of the old mesh
       direct_solver.reset();
       direct_control.reset();
+      mumps_solver.reset();
       saddle_point_solver.clear();
       matrix_is_factorised = false;
       // the mapping's support points (manifold queries), once per mesh

@@ -106,10 +106,21 @@ namespace ifem
     , coupling(coupling)
   {
     assemble_mode_operator(fluid, (bdf2 ? 2. : 1.) * rho, 0.5 * dt * mu, matrix);
-    control = std::make_unique<SolverControl>(1, 0);
-    solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-      *control, TrilinosWrappers::SolverDirect::AdditionalData(false, direct_solver_package));
-    solver->initialize(matrix);
+    if (direct_solver_package == "Amesos_Mumps")
+      {
+        mumps = std::make_unique<lac::MumpsFactorisation>();
+        mumps->factorise(matrix,
+                         "the start-up guard's fluid operator",
+                         lac::MumpsFactorisation::ordering_for(dim));
+      }
+    else
+      {
+        control = std::make_unique<SolverControl>(1, 0);
+        solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+          *control,
+          TrilinosWrappers::SolverDirect::AdditionalData(false, direct_solver_package));
+        solver->initialize(matrix);
+      }
     const IndexSet owned = fluid.locally_owned_dofs_set();
     const MPI_Comm comm  = fluid.get_dof_handler().get_communicator();
     spread.reinit(owned, comm);
@@ -130,7 +141,10 @@ namespace ifem
     rhs = 0;
     fluid.add_condensed(spread, 1., rhs);
     rhs.compress(VectorOperation::add);
-    solver->solve(solution, rhs);
+    if (mumps)
+      mumps->solve(solution, rhs);
+    else
+      solver->solve(solution, rhs);
     fluid.homogeneous_constraints().distribute(solution);
     coupling.interpolate(solution, result);
   }

@@ -51,11 +51,12 @@ namespace ifem
 
     template <int dim, int spacedim>
     std::string
-    OutputSeries::write(const DataOutInterface<dim, spacedim> &data_out, const double time)
+    OutputSeries::write(DataOutInterface<dim, spacedim> &data_out, const double time)
     {
       if (format == Format::xdmf)
         {
-          const std::string h5 = name + "_" + Utilities::int_to_string(records.size(), 4) + ".h5";
+          const std::string h5 =
+            name + "_" + Utilities::int_to_string(records.size(), 4) + ".h5";
           DataOutBase::DataOutFilter filter(DataOutBase::DataOutFilterFlags(true, true));
           data_out.write_filtered_data(filter);
           data_out.write_hdf5_parallel(filter, directory + h5, comm);
@@ -64,6 +65,11 @@ namespace ifem
           records.emplace_back(time, h5);
           return h5;
         }
+      // zlib's fastest level: on the paper's falling disk with 12160 coupling points the
+      // default (best_compression) spent about 8 % of the run compressing (doc/ifem.md)
+      DataOutBase::VtkFlags flags;
+      flags.compression_level = DataOutBase::VtkFlags::best_speed;
+      data_out.set_flags(flags);
       const std::string pvtu =
         data_out.write_vtu_with_pvtu_record(directory, name, records.size(), comm, 4, 0);
       records.emplace_back(time, pvtu);
@@ -78,16 +84,16 @@ namespace ifem
 
 
     template std::string
-    OutputSeries::write(const DataOutInterface<2, 2> &, const double);
+    OutputSeries::write(DataOutInterface<2, 2> &, const double);
     template std::string
-    OutputSeries::write(const DataOutInterface<3, 3> &, const double);
+    OutputSeries::write(DataOutInterface<3, 3> &, const double);
     template std::string
-    OutputSeries::write(const DataOutInterface<1, 2> &, const double);
+    OutputSeries::write(DataOutInterface<1, 2> &, const double);
     template std::string
-    OutputSeries::write(const DataOutInterface<2, 3> &, const double);
+    OutputSeries::write(DataOutInterface<2, 3> &, const double);
     template std::string
-    OutputSeries::write(const DataOutInterface<0, 2> &, const double);
+    OutputSeries::write(DataOutInterface<0, 2> &, const double);
     template std::string
-    OutputSeries::write(const DataOutInterface<0, 3> &, const double);
+    OutputSeries::write(DataOutInterface<0, 3> &, const double);
   } // namespace io
 } // namespace ifem

@@ -75,7 +75,8 @@ namespace ifem
 
     void
     MumpsFactorisation::factorise(const TrilinosWrappers::SparseMatrix &A,
-                                  const std::string                    &name)
+                                  const std::string                    &name,
+                                  const Ordering                        ordering)
     {
       clear();
       what                      = name;
@@ -89,7 +90,7 @@ namespace ifem
 
       append_entries(A, symmetric, rows_1, columns_1, values);
 
-      analyse_and_factorise(M.RowMap(), Ordering::automatic);
+      analyse_and_factorise(M.RowMap(), ordering);
     }
 
 

@@ -3,6 +3,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/fe/mapping.h>
+#include <deal.II/fe/mapping_cartesian.h>
 
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
@@ -198,11 +199,17 @@ namespace ifem
       void
       check_all_particles_found(const std::vector<Point<dim>> &points);
 
-      const DoFHandler<dim>                     &dof_handler;
-      const Mapping<dim>                        &mapping;
-      MPI_Comm                                   communicator;
-      std::unique_ptr<Kernel<dim>>               kernel;
-      FluidNodes<dim>                            nodes;
+      const DoFHandler<dim>       &dof_handler;
+      const Mapping<dim>          &mapping;
+      MPI_Comm                     communicator;
+      std::unique_ptr<Kernel<dim>> kernel;
+      FluidNodes<dim>              nodes;
+      /** Whether every cell of the fluid mesh is an axis-parallel box with flat manifolds
+       * (on every rank): then the particles are sorted into cells with the exact and cheap
+       * inverse of MappingCartesian instead of @p mapping's Newton iteration, which took
+       * 60 % of the coupling points' update on the paper's falling disk (doc/coupling.md). */
+      const bool                                 cartesian;
+      const MappingCartesian<dim>                cartesian_mapping;
       Particles::ParticleHandler<dim>            particles;
       std::vector<std::vector<BoundingBox<dim>>> global_boxes;
       unsigned int                               n_particles = 0;
@@ -212,6 +219,12 @@ namespace ifem
       std::vector<unsigned int>                    row_ids;
       std::vector<std::size_t>                     row_offsets;
       std::vector<std::pair<unsigned int, double>> entries;
+      /** The nodes the local rows reach (each once, ascending), and a scratch value per
+       * node and component: interpolate() and spread() read and write the fluid vectors
+       * once per such node instead of once per weight (a global-index lookup each). */
+      std::vector<unsigned int>   used_nodes;
+      std::vector<char>           node_is_used;
+      mutable std::vector<double> node_values;
 
       mutable TrilinosWrappers::MPI::Vector ghosted;  ///< reads the nodes' velocities
       mutable TrilinosWrappers::MPI::Vector writable; ///< collects the spread forces

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <deal.II/lac/trilinos_solver.h>
+
+#include <ifem/lac/mumps_factorisation.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
@@ -67,7 +69,8 @@ namespace ifem
   /**
    * The operator S = c rho M + dt mu A / 2 of the fluid @p fluid (density @p rho, viscosity
    * @p mu, time step @p dt; c = 2 with BDF2 when @p bdf2, 1 with backward Euler), assembled
-   * and factorised once (with the Amesos solver @p direct_solver_package), and the largest
+   * and factorised once (@p direct_solver_package as Fluid/Direct solver package: MUMPS
+   * called directly for Amesos_Mumps, else through Amesos), and the largest
    * lambda of Phi^T G Phi w = lambda S w for any G of the solid's points: largest().
    */
   template <int dim>
@@ -102,7 +105,8 @@ namespace ifem
     const coupling::CouplingOperator<dim>          &coupling;
     TrilinosWrappers::SparseMatrix                  matrix;
     std::unique_ptr<SolverControl>                  control;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> solver;
+    std::unique_ptr<TrilinosWrappers::SolverDirect> solver; ///< another Amesos package
+    std::unique_ptr<lac::MumpsFactorisation>        mumps;  ///< Amesos_Mumps
     mutable TrilinosWrappers::MPI::Vector           spread, rhs, solution;
   };
 } // namespace ifem

@@ -45,7 +45,7 @@ namespace ifem
        */
       template <int dim, int spacedim = dim>
       std::string
-      write(const DataOutInterface<dim, spacedim> &data_out, const double time);
+      write(DataOutInterface<dim, spacedim> &data_out, const double time);
 
       /** What the series has written so far, as a string for a checkpoint. */
       std::string

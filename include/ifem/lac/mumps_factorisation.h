@@ -50,13 +50,6 @@ namespace ifem
       MumpsFactorisation &
       operator=(const MumpsFactorisation &) = delete;
 
-      /**
-       * Analyses and factorises @p A (any earlier factorisation is released). @p what
-       * names the matrix in error messages.
-       */
-      void
-      factorise(const TrilinosWrappers::SparseMatrix &A, const std::string &what);
-
       /** The fill-reducing ordering of MUMPS's analysis (its ICNTL(7)). */
       enum class Ordering
       {
@@ -69,6 +62,28 @@ namespace ifem
          */
         amd
       };
+
+      /**
+       * The faster ordering for a finite element matrix in @p dim dimensions, as measured
+       * on the Taylor-Hood systems of ifem's scenes (doc/fluid.md, "The direct solver"):
+       * amd in 2D, MUMPS's choice (PORD, a nested dissection) in 3D, where AMD's fill
+       * made the factorisations 1.3 times slower.
+       */
+      static Ordering
+      ordering_for(const int dim)
+      {
+        return dim == 2 ? Ordering::amd : Ordering::automatic;
+      }
+
+      /**
+       * Analyses and factorises @p A (any earlier factorisation is released), as L D L^T
+       * if it is symmetric to round-off (is_symmetric()). @p what names the matrix in
+       * error messages.
+       */
+      void
+      factorise(const TrilinosWrappers::SparseMatrix &A,
+                const std::string                    &what,
+                const Ordering                        ordering = Ordering::automatic);
 
       /**
        * Analyses and factorises the matrix of the size and row distribution of @p layout
