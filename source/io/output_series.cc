@@ -66,7 +66,8 @@ namespace ifem
           return h5;
         }
       // zlib's fastest level: on the paper's falling disk with 12160 coupling points the
-      // default (best_compression) spent about 8 % of the run compressing (doc/ifem.md)
+      // default (best_compression) spent about 8 % of the run compressing, for files 2 %
+      // smaller (doc/ifem.md, "Mesh adaptation")
       DataOutBase::VtkFlags flags;
       flags.compression_level = DataOutBase::VtkFlags::best_speed;
       data_out.set_flags(flags);
