@@ -207,7 +207,8 @@ namespace ifem
       /** Whether every cell of the fluid mesh is an axis-parallel box with flat manifolds
        * (on every rank): then the particles are sorted into cells with the exact and cheap
        * inverse of MappingCartesian instead of @p mapping's Newton iteration, which took
-       * 60 % of the coupling points' update on the paper's falling disk (doc/coupling.md). */
+       * about 60 % of the update of the points on the paper's uniform falling disk
+       * (doc/coupling.md, "How Phi is built"). */
       const bool                                 cartesian;
       const MappingCartesian<dim>                cartesian_mapping;
       Particles::ParticleHandler<dim>            particles;

@@ -1,13 +1,12 @@
 #pragma once
 
 #include <deal.II/lac/trilinos_solver.h>
-
-#include <ifem/lac/mumps_factorisation.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
+#include <ifem/lac/mumps_factorisation.h>
 
 #include <functional>
 #include <memory>

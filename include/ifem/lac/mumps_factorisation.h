@@ -65,7 +65,7 @@ namespace ifem
 
       /**
        * The faster ordering for a finite element matrix in @p dim dimensions, as measured
-       * on the Taylor-Hood systems of ifem's scenes (doc/fluid.md, "The direct solver"):
+       * on the Taylor-Hood systems of ifem's scenes (doc/fluid.md, "Linear solvers"):
        * amd in 2D, MUMPS's choice (PORD, a nested dissection) in 3D, where AMD's fill
        * made the factorisations 1.3 times slower.
        */
