@@ -218,10 +218,13 @@ namespace ifem
                 << " (finest cell " << std::setprecision(4) << r.finest_extent()[0];
           for (unsigned int d = 1; d < dim; ++d)
             pcout << " x " << r.finest_extent()[d];
-          pcout << "), margin " << mesh_adaptation.margin << " finest cells, regrid after "
-                << mesh_adaptation.regrid_fraction << " of one; at the start "
-                << model.triangulation.n_global_active_cells() << " cells, " << fluid.n_dofs()
-                << " fluid DoFs (uniform at the top level: "
+          pcout << "), margin " << mesh_adaptation.margin << " finest cells, ";
+          if (mesh_adaptation.level_band > 0)
+            pcout << "a band of " << mesh_adaptation.level_band
+                  << " finest cells per coarser level, ";
+          pcout << "regrid after " << mesh_adaptation.regrid_fraction
+                << " of one; at the start " << model.triangulation.n_global_active_cells()
+                << " cells, " << fluid.n_dofs() << " fluid DoFs (uniform at the top level: "
                 << model.triangulation.n_global_coarse_cells() *
                      (std::size_t(1) << (dim * r.top_level()))
                 << " cells)" << std::defaultfloat << "\n";

@@ -52,6 +52,8 @@ namespace ifem
            1)
       , mapping(parameters.mapping_degree)
       , dof_handler(triangulation)
+      , direct_solver(parameters.direct_solver_package,
+                      lac::MumpsFactorisation::ordering_for(dim))
     {
       if (!parameters.body_force.empty())
         body_force = make_parsed_function<dim>(parameters.body_force,
@@ -143,9 +145,7 @@ namespace ifem
       boundary_force_data.clear();
       // the solvers refer to the matrices rebuilt below until they are destroyed (MUMPS reads
       // its matrix in Amesos_Mumps::Destroy), and the Laplace AMG is that of the old mesh
-      direct_solver.reset();
-      direct_control.reset();
-      mumps_solver.reset();
+      direct_solver.clear();
       saddle_point_solver.clear();
       matrix_is_factorised = false;
       // the mapping's support points (manifold queries), once per mesh

@@ -44,22 +44,7 @@ namespace ifem
       if (parameters.linear_solver == LinearSolver::direct)
         {
           TimerOutput::Scope scope(timer, "fluid: factorise (direct)");
-          direct_solver.reset(); // MUMPS refers to its matrix until it is destroyed
-          if (parameters.direct_solver_package == "Amesos_Mumps")
-            {
-              if (!mumps_solver)
-                mumps_solver = std::make_unique<lac::MumpsFactorisation>();
-              mumps_solver->factorise(system_matrix,
-                                      "the fluid's matrix",
-                                      lac::MumpsFactorisation::ordering_for(dim));
-              return;
-            }
-          direct_control = std::make_unique<SolverControl>(1, 0);
-          direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-            *direct_control,
-            TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                           parameters.direct_solver_package));
-          direct_solver->initialize(system_matrix);
+          direct_solver.factorise(system_matrix, "the fluid's matrix");
         }
       else
         {
@@ -92,10 +77,7 @@ namespace ifem
       else if (parameters.linear_solver == LinearSolver::direct)
         {
           TimerOutput::Scope scope(timer, "fluid: back-substitute (direct)");
-          if (mumps_solver)
-            mumps_solver->solve(update, rhs);
-          else
-            direct_solver->solve(update, rhs);
+          direct_solver.solve(update, rhs);
         }
       else
         {

@@ -31,6 +31,18 @@ namespace ifem
         "a finest cell (per direction) since the last adaptation; at most Margin, so that "
         "no kernel leaves the finest cells before.",
         Patterns::Double(0));
+      prm.add_parameter(
+        "Level band",
+        level_band,
+        "Width, in cells of the finest level (per direction), that each level below the top "
+        "adds around the region of the level above it: level top - j is wanted where the "
+        "top level is, widened by j times this. 0: the levels in between are the mesh's 2:1 "
+        "grading alone, and a regrid whose top region moves beyond that grading refines in "
+        "two or more passes (each a transfer of the fluid's state and a new set-up). With a "
+        "band wider than the solid's move between regrids (Regrid fraction plus a step's "
+        "move), every regrid refines in one pass, at the price of the bands' cells (on the "
+        "adaptive falling disk the run is not faster: doc/ifem.md).",
+        Patterns::Double(0));
     }
     prm.leave_subsection();
   }

@@ -5,7 +5,6 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <deal.II/lac/lapack_full_matrix.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
@@ -104,23 +103,10 @@ namespace ifem
                                               const std::string &direct_solver_package)
     : fluid(fluid)
     , coupling(coupling)
+    , solver(direct_solver_package, lac::MumpsFactorisation::ordering_for(dim))
   {
     assemble_mode_operator(fluid, (bdf2 ? 2. : 1.) * rho, 0.5 * dt * mu, matrix);
-    if (direct_solver_package == "Amesos_Mumps")
-      {
-        mumps = std::make_unique<lac::MumpsFactorisation>();
-        mumps->factorise(matrix,
-                         "the start-up guard's fluid operator",
-                         lac::MumpsFactorisation::ordering_for(dim));
-      }
-    else
-      {
-        control = std::make_unique<SolverControl>(1, 0);
-        solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-          *control,
-          TrilinosWrappers::SolverDirect::AdditionalData(false, direct_solver_package));
-        solver->initialize(matrix);
-      }
+    solver.factorise(matrix, "the start-up guard's fluid operator");
     const IndexSet owned = fluid.locally_owned_dofs_set();
     const MPI_Comm comm  = fluid.get_dof_handler().get_communicator();
     spread.reinit(owned, comm);
@@ -141,10 +127,7 @@ namespace ifem
     rhs = 0;
     fluid.add_condensed(spread, 1., rhs);
     rhs.compress(VectorOperation::add);
-    if (mumps)
-      mumps->solve(solution, rhs);
-    else
-      solver->solve(solution, rhs);
+    solver.solve(solution, rhs);
     fluid.homogeneous_constraints().distribute(solution);
     coupling.interpolate(solution, result);
   }

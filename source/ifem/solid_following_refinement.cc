@@ -123,18 +123,25 @@ namespace ifem
           const unsigned int level = cell->level();
           const double       scale =
             std::ldexp(1., -static_cast<int>(top_level() - std::min(level, top_level())));
-          const Tensor<1, dim> widening =
+          // the region of the top level, and per level below it the band
+          const Tensor<1, dim> top_widening =
             scale * (kernel.reach(cell) + parameters.margin * extent(cell));
+          const auto widening = [&](const unsigned int wanted_level) {
+            return top_widening +
+                   (scale * parameters.level_band * (top_level() - wanted_level)) *
+                     extent(cell);
+          };
           cell->clear_refine_flag();
           cell->clear_coarsen_flag();
-          if (level < top_level() && wanted(cell->bounding_box(), widening))
+          if (level < top_level() && wanted(cell->bounding_box(), widening(level + 1)))
             {
               cell->set_refine_flag();
               flagged.refine = true;
             }
-          // coarsened only when the parent is unwanted as a whole (then so are all its
-          // children: its box is the union of theirs) and all of them are active
-          else if (level > base && !wanted(cell->parent()->bounding_box(), widening))
+          // coarsened only when the parent is unwanted as a whole at this cell's level (then
+          // so are all its children: its box is the union of theirs) and all of them are
+          // active
+          else if (level > base && !wanted(cell->parent()->bounding_box(), widening(level)))
             {
               bool siblings_active = true;
               for (unsigned int k = 0; k < cell->parent()->n_children(); ++k)

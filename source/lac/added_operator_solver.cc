@@ -42,9 +42,9 @@ namespace ifem
       , owned(owned)
       , relevant(relevant)
       , comm(comm)
-      , package(package)
       , make_sparsity(make_sparsity)
       , timer(timer)
+      , coupled_solver(package, MumpsFactorisation::Ordering::amd)
     {
       reinit();
     }
@@ -85,8 +85,7 @@ namespace ifem
       for (auto &w : work)
         w.reinit(owned, comm);
       factorisation_stale = true;
-      coupled_solver.reset(); // the factorisation of the old DoFs' J + L goes
-      coupled_mumps.reset();
+      coupled_solver.clear(); // the factorisation of the old DoFs' J + L goes
       coupled_matrix.clear();
       if (capacitance)
         capacitance->clear();
@@ -205,8 +204,7 @@ namespace ifem
     {
       TimerOutput::Scope scope(timer, "fluid: factorise J + L (direct)");
       Timer              clock;
-      coupled_solver.reset(); // MUMPS refers to the matrix until it is destroyed
-      coupled_mumps.reset();
+      coupled_solver.clear(); // through Amesos it refers to coupled_matrix, rebuilt below
       // L = P^T C P with P condensed (on every rank), row by row of P: row i of P times
       // row i of C P; each rank adds the rows of L that it owns
       SparseRows P;
@@ -250,7 +248,7 @@ namespace ifem
               add_row(row_dofs[a], row_weights[a]);
           }
       };
-      if (package == "Amesos_Mumps")
+      if (coupled_solver.calls_mumps())
         {
           // MUMPS called directly, on J's entries and L's rows in coordinate form (MUMPS
           // sums repeated pairs): no merged sparsity pattern and no matrix J + L to build,
@@ -275,14 +273,8 @@ namespace ifem
           });
           statistics_.nonzeros      = J.n_nonzero_elements();
           statistics_.added_entries = Utilities::MPI::sum(entries.size() - n_J, comm);
-          coupled_mumps             = std::make_unique<MumpsFactorisation>();
-          coupled_mumps->factorise(J,
-                                   std::move(rows_1),
-                                   std::move(columns_1),
-                                   std::move(entries),
-                                   symmetric,
-                                   "J + L",
-                                   MumpsFactorisation::Ordering::amd);
+          coupled_solver.factorise(
+            J, std::move(rows_1), std::move(columns_1), std::move(entries), symmetric, "J + L");
         }
       else
         {
@@ -303,10 +295,7 @@ namespace ifem
           });
           coupled_matrix.compress(VectorOperation::add);
 
-          coupled_control = std::make_unique<SolverControl>(1, 0);
-          coupled_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-            *coupled_control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
-          coupled_solver->initialize(coupled_matrix);
+          coupled_solver.factorise(coupled_matrix, "J + L");
           statistics_.nonzeros = coupled_matrix.n_nonzero_elements();
         }
       factorisation_stale = false;
@@ -329,7 +318,7 @@ namespace ifem
       // after a solve whose old factorisation failed, this one does not try it either
       const bool after_failure = last_stale_solve_failed;
       last_stale_solve_failed  = false;
-      if (factorisation_stale || !(coupled_solver || coupled_mumps) || after_failure)
+      if (factorisation_stale || !coupled_solver.is_factorised() || after_failure)
         {
           factorise(J);
           fresh = true;
@@ -340,10 +329,7 @@ namespace ifem
         apply_operator(dst, src);
       };
       const auto preconditioner = [&](VectorType &dst, const VectorType &src) {
-        if (coupled_mumps)
-          coupled_mumps->solve(dst, src);
-        else
-          coupled_solver->solve(dst, src);
+        coupled_solver.solve(dst, src);
       };
       // The tolerance is relative to the size of the equations, ||(J + L) x|| at the step's
       // start iterate, not to the right-hand side, which tends to zero as the flow settles

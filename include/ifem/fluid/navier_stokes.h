@@ -25,7 +25,7 @@
 #include <ifem/fluid/fluid_parameters.h>
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/added_operator_solver.h>
-#include <ifem/lac/mumps_factorisation.h>
+#include <ifem/lac/direct_solver.h>
 #include <ifem/lac/saddle_point_solver.h>
 
 #include <array>
@@ -448,12 +448,9 @@ namespace ifem
       /** Owned work vectors of the time step (allocated once in setup()). */
       mutable std::array<TrilinosWrappers::MPI::Vector, 3> work;
 
-      /** The direct solver: MUMPS called directly (Amesos_Mumps), or another Amesos
-       * package through deal.II's wrapper. */
-      std::unique_ptr<lac::MumpsFactorisation>        mumps_solver;
-      std::unique_ptr<TrilinosWrappers::SolverDirect> direct_solver;
-      std::unique_ptr<SolverControl>                  direct_control;
-      lac::SaddlePointSolver                          saddle_point_solver; ///< FGMRES path
+      /** The direct solver of the package Fluid/Direct solver package names. */
+      lac::DirectSolver      direct_solver;
+      lac::SaddlePointSolver saddle_point_solver;    ///< FGMRES path
       double factorised_coefficient_for_laplace = 0; ///< a0/dt of the Cahouet-Chabard term
       unsigned int     last_linear_iterations   = 0;
       FGMRESStatistics fgmres_counts;

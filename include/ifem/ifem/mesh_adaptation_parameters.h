@@ -34,5 +34,10 @@ namespace ifem
     double margin = 2;
     /** Adapt again when a solid node has moved this fraction of a finest cell. */
     double regrid_fraction = 1;
+    /**
+     * Width, in finest cells, that each level below the top adds to the region wanted at
+     * the level above it (0: the coarser levels are the mesh's 2:1 grading alone).
+     */
+    double level_band = 0;
   };
 } // namespace ifem

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
-#include <ifem/lac/mumps_factorisation.h>
+#include <ifem/lac/direct_solver.h>
 
 #include <functional>
 #include <memory>
@@ -68,8 +67,8 @@ namespace ifem
   /**
    * The operator S = c rho M + dt mu A / 2 of the fluid @p fluid (density @p rho, viscosity
    * @p mu, time step @p dt; c = 2 with BDF2 when @p bdf2, 1 with backward Euler), assembled
-   * and factorised once (@p direct_solver_package as Fluid/Direct solver package: MUMPS
-   * called directly for Amesos_Mumps, else through Amesos), and the largest
+   * and factorised once (by lac::DirectSolver with @p direct_solver_package, as Fluid/Direct
+   * solver package), and the largest
    * lambda of Phi^T G Phi w = lambda S w for any G of the solid's points: largest().
    */
   template <int dim>
@@ -100,12 +99,10 @@ namespace ifem
     void
     apply(const Vector<double> &f, Vector<double> &result) const;
 
-    const fluid::NavierStokes<dim>                 &fluid;
-    const coupling::CouplingOperator<dim>          &coupling;
-    TrilinosWrappers::SparseMatrix                  matrix;
-    std::unique_ptr<SolverControl>                  control;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> solver; ///< another Amesos package
-    std::unique_ptr<lac::MumpsFactorisation>        mumps;  ///< Amesos_Mumps
-    mutable TrilinosWrappers::MPI::Vector           spread, rhs, solution;
+    const fluid::NavierStokes<dim>        &fluid;
+    const coupling::CouplingOperator<dim> &coupling;
+    TrilinosWrappers::SparseMatrix         matrix;
+    mutable lac::DirectSolver              solver; ///< of matrix, which it outlives
+    mutable TrilinosWrappers::MPI::Vector  spread, rhs, solution;
   };
 } // namespace ifem

@@ -19,10 +19,14 @@ namespace ifem
    * The refinement criterion of a fluid mesh that follows the solid: a cell is wanted at
    * the top level (the fluid grid's level + Mesh adaptation/Levels) when its bounding box,
    * widened by the kernel's reach at the top level plus the margin, meets the bounding box
-   * of a solid cell in its current configuration; every other cell at the fluid grid's
-   * level. mark() sets the flags that move the mesh one level towards that; the caller
-   * executes them and marks again until nothing is flagged (the mesh's 2:1 balance grades
-   * the levels in between).
+   * of a solid cell in its current configuration; with a level band b (Mesh
+   * adaptation/Level band), a cell is wanted at level top - j when its box widened by that
+   * plus j b finest cells meets one; every other cell at the fluid grid's level. mark()
+   * sets the flags that move the mesh one level towards that; the caller executes them and
+   * marks again until nothing is flagged (the mesh's 2:1 balance grades the levels in
+   * between). A band wider than the solid's move between regrids makes every regrid's
+   * refinement one pass: the cells newly wanted at a level were wanted at the level below
+   * at the last regrid, and are there.
    *
    * The widening is that of the top level in every cell (the cell's extent and the
    * kernel's reach halved per missing level), so that the wanted region does not depend on

@@ -4,15 +4,13 @@
 #include <deal.II/base/timer.h>
 
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/capacitance_solver.h>
-#include <ifem/lac/mumps_factorisation.h>
+#include <ifem/lac/direct_solver.h>
 #include <ifem/lac/solve_path_choice.h>
 
 #include <array>
@@ -171,7 +169,6 @@ namespace ifem
       const IndexSet                  &owned;
       const IndexSet                  &relevant;
       const MPI_Comm                   comm;
-      const std::string                package;
       const SparsityFunction           make_sparsity;
       TimerOutput                     &timer;
 
@@ -180,16 +177,14 @@ namespace ifem
       Statistics           statistics_;
       unsigned int         last_linear_iterations = 0;
 
-      TrilinosWrappers::SparseMatrix                  coupled_matrix; ///< J + L_f
-      std::unique_ptr<TrilinosWrappers::SolverDirect> coupled_solver;
-      /** J + L's factorisation with the package Amesos_Mumps (MUMPS called directly). */
-      std::unique_ptr<MumpsFactorisation> coupled_mumps;
-      std::unique_ptr<SolverControl>      coupled_control;
-      bool                                factorisation_stale = true; ///< renew first
-      std::unique_ptr<CapacitanceSolver>  capacitance;                ///< for a constant J
-      std::unique_ptr<SolvePathChoice>    path_choice; ///< with SemiImplicitPath::by_cost
-      double                              factorisation_time = 0; ///< wall time of the last one
-      double       extra_iteration_time                      = 0; ///< spent on iterations since
+      /** J + L_f, assembled for an Amesos package other than Amesos_Mumps. */
+      TrilinosWrappers::SparseMatrix     coupled_matrix;
+      DirectSolver                       coupled_solver;             ///< J + L's factorisation
+      bool                               factorisation_stale = true; ///< renew first
+      std::unique_ptr<CapacitanceSolver> capacitance;                ///< for a constant J
+      std::unique_ptr<SolvePathChoice>   path_choice; ///< with SemiImplicitPath::by_cost
+      double                             factorisation_time = 0; ///< wall time of the last one
+      double       extra_iteration_time                     = 0; ///< spent on iterations since
       unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
       double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
       bool         last_stale_solve_failed        = false; ///< the next one factorises first
