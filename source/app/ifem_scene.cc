@@ -783,6 +783,9 @@ namespace ifem
                 << (stats.added_entries > 0 ?
                       " of J and " + std::to_string(stats.added_entries) + " entries of L" :
                       std::string())
+                << (stats.symmetrised > 0 ? "; " + std::to_string(stats.symmetrised) +
+                                              " of them with C's symmetric part" :
+                                            std::string())
                 << "); " << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size

@@ -210,7 +210,31 @@ namespace ifem
       SparseRows P;
       op->factor_rows(P);
       P = condense_rows(P, constraints, owned, comm);
-      const SparseMatrix<double>                               &C = op->middle_matrix();
+      // The factorisation is GMRES's preconditioner, and GMRES iterates on the true J + L.
+      // With MUMPS, a symmetric J (IMEX or Stokes) and an unsymmetric C (the tangent of a law
+      // without a strain energy, as Hooke's co-rotational stress away from the reference
+      // state) the preconditioner takes C's symmetric part, so that it is factorised as
+      // L D L^T: half the factors and their flops, for an iteration or two more. The
+      // solution is the same to GMRES's tolerance. (C's test on each rank's copy, the answer
+      // the same on all: MUMPS's mode is.)
+      const bool J_symmetric =
+        coupled_solver.calls_mumps() && MumpsFactorisation::is_symmetric(J);
+      const bool C_symmetric =
+        J_symmetric && Utilities::MPI::min(int(is_symmetric(op->middle_matrix())), comm) == 1;
+      SparseMatrix<double> C_symmetric_part;
+      if (J_symmetric && !C_symmetric)
+        {
+          const SparseMatrix<double> &C_op = op->middle_matrix();
+          C_symmetric_part.reinit(C_op.get_sparsity_pattern());
+          for (unsigned int i = 0; i < C_op.m(); ++i)
+            for (auto it = C_op.begin(i); it != C_op.end(i); ++it)
+              C_symmetric_part.set(i,
+                                   it->column(),
+                                   0.5 * (it->value() + C_op.el(it->column(), i)));
+          ++statistics_.symmetrised;
+        }
+      const SparseMatrix<double> &C =
+        J_symmetric && !C_symmetric ? C_symmetric_part : op->middle_matrix();
       std::vector<types::global_dof_index>                      row_dofs, columns;
       std::vector<double>                                       row_weights, CP;
       std::unordered_map<types::global_dof_index, unsigned int> slot;
@@ -253,11 +277,9 @@ namespace ifem
           // MUMPS called directly, on J's entries and L's rows in coordinate form (MUMPS
           // sums repeated pairs): no merged sparsity pattern and no matrix J + L to build,
           // which took 0.45-0.69 s of the 1.3-1.4 s per factorisation on Turek-Hron FSI2
-          // through Amesos. A symmetric J (IMEX or Stokes) and C give a symmetric J + L:
-          // L D L^T on one triangle, with the AMD ordering (Ordering::amd).
-          // (C's test on each rank's copy, the answer the same on all: MUMPS's mode is)
-          const bool symmetric = MumpsFactorisation::is_symmetric(J) &&
-                                 Utilities::MPI::min(int(is_symmetric(C)), comm) == 1;
+          // through Amesos. A symmetric J and C (or C's symmetric part, above) give a
+          // symmetric J + L: L D L^T on one triangle, with the AMD ordering (Ordering::amd).
+          const bool          symmetric = J_symmetric;
           std::vector<int>    rows_1, columns_1;
           std::vector<double> entries;
           MumpsFactorisation::append_entries(J, symmetric, rows_1, columns_1, entries);

@@ -55,8 +55,10 @@ namespace ifem
          * directly) the non-zeros of J and in added_entries the entries of L given to
          * MUMPS to sum into it (in one triangle if J + L is symmetric, pairs repeated);
          * with another package the non-zeros of the merged J + L. */
-        std::size_t  nonzeros                = 0;
-        std::size_t  added_entries           = 0;
+        std::size_t nonzeros      = 0;
+        std::size_t added_entries = 0;
+        /** Factorisations of J + L with C's symmetric part (J symmetric, C not). */
+        unsigned int symmetrised             = 0;
         unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
         unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
