@@ -20,3 +20,12 @@ ifem_add_unit_test(NAME capacitance_solver NPROC 2 ABS 1e-9 REL 1e-9)
 # ended early included), the choice following a change of costs, the overhead of the trials
 # (printed with two digits)
 ifem_add_unit_test(NAME solve_path_choice ABS 0 REL 0)
+
+# --- lac: the GMRES path of the added operator's solver against a direct solve of the
+# assembled J + P^T C P over 20 steps of the moving chain, with C symmetric and with a skew
+# part (the factorisation, GMRES's preconditioner, then takes C's symmetric part with MUMPS:
+# "all" of them, asserted; with Amesos_Klu "none"); the difference printed with one digit,
+# ABS 1e-9 asserts it below 1e-9; the counts are regression values; the same output on 2
+# ranks
+ifem_add_unit_test(NAME added_operator_gmres ABS 1e-9 REL 0)
+ifem_add_unit_test(NAME added_operator_gmres NPROC 2 ABS 1e-9 REL 0)
