@@ -10,6 +10,34 @@
 
 #include <Sacado.hpp>
 
+// deal.II 9.4 declares the product types of Sacado's DFad only: those of SFad (derivatives
+// of a size fixed at compile time, on the stack), which the tangents below use
+DEAL_II_NAMESPACE_OPEN
+namespace internal
+{
+  template <typename T, int N>
+  struct ProductTypeImpl<Sacado::Fad::SFad<T, N>, double>
+  {
+    using type = Sacado::Fad::SFad<T, N>;
+  };
+  template <typename T, int N>
+  struct ProductTypeImpl<double, Sacado::Fad::SFad<T, N>>
+  {
+    using type = Sacado::Fad::SFad<T, N>;
+  };
+  template <typename T, int N>
+  struct ProductTypeImpl<Sacado::Fad::SFad<T, N>, Sacado::Fad::SFad<T, N>>
+  {
+    using type = Sacado::Fad::SFad<T, N>;
+  };
+} // namespace internal
+template <typename T, int N>
+struct EnableIfScalar<Sacado::Fad::SFad<T, N>>
+{
+  using type = Sacado::Fad::SFad<T, N>;
+};
+DEAL_II_NAMESPACE_CLOSE
+
 namespace ifem
 {
   namespace solid
@@ -51,7 +79,9 @@ namespace ifem
                                               Tensor<2, dim>       &P,
                                               Tensor<4, dim>       &A) const
     {
-      using ADNumber = Sacado::Fad::DFad<double>;
+      // the dim x dim derivatives on the stack: DFad's heap-allocated ones made every
+      // temporary of the law's expressions a malloc and a free
+      using ADNumber = Sacado::Fad::SFad<double, dim * dim>;
       Tensor<2, dim, ADNumber> F_ad;
       for (unsigned int k = 0; k < dim; ++k)
         for (unsigned int l = 0; l < dim; ++l)
