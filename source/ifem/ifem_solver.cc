@@ -1,5 +1,6 @@
 #include <ifem/base/input_error.h>
 #include <ifem/ifem/ifem_solver.h>
+#include <ifem/io/cell_values.h>
 
 #include <array>
 #include <cmath>
@@ -632,9 +633,25 @@ namespace ifem
   void
   IFEMSolver<dim>::save(io::CheckpointData &data) const
   {
-    const State state                        = get_state();
-    data.arrays["ifem/fluid present"]        = io::gather(state.fluid.present);
-    data.arrays["ifem/fluid old"]            = io::gather(state.fluid.old);
+    const State state = get_state();
+    if (refinement)
+      {
+        // by cell: the restart's mesh has these cells, numbered in another order
+        const auto &dofs = fluid.get_dof_handler();
+        data.arrays["ifem/fluid present by cell"] =
+          io::CellValues<dim>::store(dofs,
+                                     io::gather(state.fluid.present),
+                                     data.texts["ifem/fluid cells"]);
+        data.arrays["ifem/fluid old by cell"] =
+          io::CellValues<dim>::store(dofs,
+                                     io::gather(state.fluid.old),
+                                     data.texts["ifem/fluid cells"]);
+      }
+    else
+      {
+        data.arrays["ifem/fluid present"] = io::gather(state.fluid.present);
+        data.arrays["ifem/fluid old"]     = io::gather(state.fluid.old);
+      }
     data.arrays["ifem/fluid clock"]          = {state.fluid.time,
                                                 state.fluid.last_dt,
                                                 double(state.fluid.n_steps)};
@@ -690,17 +707,37 @@ namespace ifem
   IFEMSolver<dim>::load(const io::CheckpointData &data)
   {
     load_fluid_mesh(data);
-    State       state   = get_state(); // for the vectors' layout
-    const auto &present = data.array("ifem/fluid present");
-    const auto &old     = data.array("ifem/fluid old");
-    IFEM_CHECK_INPUT(present.size() == state.fluid.present.size() &&
-                       data.array("ifem/displacement").size() == state.displacement.size(),
-                     "Checkpoint/Resume: the checkpoint's fluid or solid has another size "
-                     "than this scene's (" +
-                       std::to_string(present.size()) + " fluid DoFs in the checkpoint, " +
-                       std::to_string(state.fluid.present.size()) + " here)");
-    io::scatter(present, state.fluid.present);
-    io::scatter(old, state.fluid.old);
+    State state = get_state(); // for the vectors' layout
+    IFEM_CHECK_INPUT(data.array("ifem/displacement").size() == state.displacement.size(),
+                     "Checkpoint/Resume: the checkpoint's solid has another size than this "
+                     "scene's");
+    const auto cells = data.texts.find("ifem/fluid cells");
+    if (cells != data.texts.end())
+      {
+        const auto &dofs = fluid.get_dof_handler();
+        io::CellValues<dim>::load(dofs,
+                                  cells->second,
+                                  data.array("ifem/fluid present by cell"),
+                                  state.fluid.present);
+        io::CellValues<dim>::load(dofs,
+                                  cells->second,
+                                  data.array("ifem/fluid old by cell"),
+                                  state.fluid.old);
+      }
+    else
+      {
+        // by DoF index (a fixed mesh, or a checkpoint of an adapted mesh written before the
+        // values were stored by cell: right only if the rebuilt mesh numbers its DoFs alike)
+        const auto &present = data.array("ifem/fluid present");
+        const auto &old     = data.array("ifem/fluid old");
+        IFEM_CHECK_INPUT(present.size() == state.fluid.present.size(),
+                         "Checkpoint/Resume: the checkpoint's fluid has another size than "
+                         "this scene's (" +
+                           std::to_string(present.size()) + " fluid DoFs in the checkpoint, " +
+                           std::to_string(state.fluid.present.size()) + " here)");
+        io::scatter(present, state.fluid.present);
+        io::scatter(old, state.fluid.old);
+      }
     const auto &clock   = data.array("ifem/fluid clock");
     state.fluid.time    = clock[0];
     state.fluid.last_dt = clock[1];

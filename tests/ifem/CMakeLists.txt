@@ -106,6 +106,11 @@ ifem_add_prm_test(NAME falling_disk_semi_implicit_adaptive_short NPROC 2 ABS 1e-
 # on one rank and on two
 ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME restart_adaptive_resume SETUP restart_adaptive_first_half NPROC 2 ABS 1e-10 REL 1e-6)
+# The same after three regrids with coarsening (checkpoint at step 100), where the rebuilt
+# mesh numbers its DoFs differently: the fluid's vectors go by cell; step 120 equals the
+# uninterrupted run's (1 and 2 ranks)
+ifem_add_prm_test(NAME restart_adaptive_regrids_resume SETUP restart_adaptive_regrids_first_half ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_adaptive_regrids_resume SETUP restart_adaptive_regrids_first_half NPROC 2 ABS 1e-10 REL 1e-6)
 # Quadrature coupling points (Coupling/Points = quadrature): the map between the solid's
 # nodes and its cells' Gauss points (weights, positions, a linear field both ways, the
 # transpose, the momentum) and through the coupling on a fluid mesh (a linear velocity
