@@ -637,15 +637,12 @@ namespace ifem
     if (refinement)
       {
         // by cell: the restart's mesh has these cells, numbered in another order
-        const auto &dofs = fluid.get_dof_handler();
+        const auto &dofs               = fluid.get_dof_handler();
+        data.texts["ifem/fluid cells"] = io::CellValues<dim>::cell_ids(dofs);
         data.arrays["ifem/fluid present by cell"] =
-          io::CellValues<dim>::store(dofs,
-                                     io::gather(state.fluid.present),
-                                     data.texts["ifem/fluid cells"]);
+          io::CellValues<dim>::store(dofs, io::gather(state.fluid.present));
         data.arrays["ifem/fluid old by cell"] =
-          io::CellValues<dim>::store(dofs,
-                                     io::gather(state.fluid.old),
-                                     data.texts["ifem/fluid cells"]);
+          io::CellValues<dim>::store(dofs, io::gather(state.fluid.old));
       }
     else
       {

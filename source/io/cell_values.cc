@@ -11,29 +11,40 @@ namespace ifem
   namespace io
   {
     template <int dim>
+    std::string
+    CellValues<dim>::cell_ids(const DoFHandler<dim> &dof_handler)
+    {
+      std::string own_cells;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          own_cells += cell->id().to_string() + " ";
+      std::string cells;
+      for (const auto &part :
+           Utilities::MPI::all_gather(dof_handler.get_communicator(), own_cells))
+        cells += part;
+      return cells;
+    }
+
+
+
+    template <int dim>
     std::vector<double>
     CellValues<dim>::store(const DoFHandler<dim>     &dof_handler,
-                           const std::vector<double> &all_values,
-                           std::string               &cells)
+                           const std::vector<double> &all_values)
     {
       const unsigned int                   n = dof_handler.get_fe().n_dofs_per_cell();
       std::vector<types::global_dof_index> dofs(n);
-      std::string                          own_cells;
       std::vector<double>                  own_values;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            own_cells += cell->id().to_string() + " ";
             cell->get_dof_indices(dofs);
             for (const auto i : dofs)
               own_values.push_back(all_values[i]);
           }
-      const MPI_Comm comm = dof_handler.get_communicator();
-      cells.clear();
-      for (const auto &part : Utilities::MPI::all_gather(comm, own_cells))
-        cells += part;
       std::vector<double> values;
-      for (const auto &part : Utilities::MPI::all_gather(comm, own_values))
+      for (const auto &part :
+           Utilities::MPI::all_gather(dof_handler.get_communicator(), own_values))
         values.insert(values.end(), part.begin(), part.end());
       return values;
     }

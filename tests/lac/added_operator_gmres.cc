@@ -25,7 +25,6 @@
 
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/added_operator_solver.h>
-#include <ifem/lac/mumps_factorisation.h>
 
 #include <cmath>
 #include <iostream>
@@ -45,33 +44,21 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   ConditionalOStream               out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
-  const unsigned int               ranks = Utilities::MPI::n_mpi_processes(comm);
-  const unsigned int               rank  = Utilities::MPI::this_mpi_process(comm);
-  IndexSet                         owned(N);
-  owned.add_range(N * rank / ranks, N * (rank + 1) / ranks);
-  IndexSet relevant = complete_index_set(N);
+  const IndexSet                   owned    = MovingChain::owned_rows(comm);
+  const IndexSet                   relevant = complete_index_set(N);
 
   const auto make_sparsity = [&](TrilinosWrappers::SparsityPattern &sp) {
-    for (const auto i : owned)
-      for (const auto j : MovingChain::stencil(i))
-        sp.add(i, j);
+    MovingChain::add_stencil_pattern(sp, owned);
   };
   TrilinosWrappers::SparseMatrix J;
-  {
-    TrilinosWrappers::SparsityPattern sp(owned, comm);
-    make_sparsity(sp);
-    sp.compress();
-    J.reinit(sp);
-    MovingChain::add_stencil(J, owned);
-    J.compress(VectorOperation::add);
-  }
+  MovingChain::make_stencil_matrix(J, owned, comm);
   AffineConstraints<double> constraints; // none: P's columns stay as they are
   constraints.close();
   ConditionalOStream quiet(std::cout, false);
   TimerOutput        timer(comm, quiet, TimerOutput::never, TimerOutput::wall_times);
 
   using Vector = TrilinosWrappers::MPI::Vector;
-  Vector r(owned, comm), x(owned, comm), x_direct(owned, comm), start(owned, comm);
+  Vector r(owned, comm), x(owned, comm), start(owned, comm);
 
   out << "AddedOperatorSolver's GMRES path against a direct solve of J + P^T C P (40 x 40 "
          "grid, 30 points, 20 steps)\n";
@@ -92,19 +79,10 @@ main(int argc, char **argv)
       for (unsigned int step = 0; step < 20; ++step)
         {
           L.move_to(step);
-          for (const auto i : owned)
-            r[i] = std::sin(0.01 * i * (step + 1)) + 0.3;
-          r.compress(VectorOperation::insert);
+          MovingChain::right_hand_side(r, owned, step);
           solver.solve(J, step > 0, x, r, start, step);
 
-          TrilinosWrappers::SparseMatrix A;
-          L.assemble_sum(A, owned, comm);
-          lac::MumpsFactorisation direct;
-          direct.factorise(A, "J + P^T C P");
-          direct.solve(x_direct, r);
-          Vector e = x;
-          e -= x_direct;
-          difference = std::max(difference, e.linfty_norm() / x_direct.linfty_norm());
+          difference = std::max(difference, L.difference_to_direct_solve(x, r, owned, comm));
         }
       const auto &stats = solver.statistics();
       out << (skew == 0 ? "C symmetric,        " : "C with a skew part, ") << package

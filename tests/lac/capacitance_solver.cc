@@ -32,7 +32,6 @@
 
 #include <ifem/lac/added_operator.h>
 #include <ifem/lac/capacitance_solver.h>
-#include <ifem/lac/mumps_factorisation.h>
 
 #include <cmath>
 #include <iostream>
@@ -53,28 +52,16 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   ConditionalOStream               out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
-  const unsigned int               ranks = Utilities::MPI::n_mpi_processes(comm);
-  const unsigned int               rank  = Utilities::MPI::this_mpi_process(comm);
-  IndexSet                         owned(N);
-  owned.add_range(N * rank / ranks, N * (rank + 1) / ranks);
+  const IndexSet                   owned = MovingChain::owned_rows(comm);
 
   TrilinosWrappers::SparseMatrix J;
-  {
-    TrilinosWrappers::SparsityPattern sp(owned, comm);
-    for (const auto i : owned)
-      for (const auto j : MovingChain::stencil(i))
-        sp.add(i, j);
-    sp.compress();
-    J.reinit(sp);
-    MovingChain::add_stencil(J, owned);
-    J.compress(VectorOperation::add);
-  }
+  MovingChain::make_stencil_matrix(J, owned, comm);
   AffineConstraints<double> constraints; // none: P's columns stay as they are
   constraints.close();
   TimerOutput timer(comm, out.get_stream(), TimerOutput::never, TimerOutput::wall_times);
 
   using Vector = TrilinosWrappers::MPI::Vector;
-  Vector r(owned, comm), x(owned, comm), x_direct(owned, comm);
+  Vector r(owned, comm), x(owned, comm);
 
   out << "CapacitanceSolver against a direct solve of J + P^T C P (40 x 40 grid, 30 points, "
          "20 steps)\n";
@@ -90,19 +77,10 @@ main(int argc, char **argv)
         for (unsigned int step = 0; step < 20; ++step)
           {
             const MovingChain L(step);
-            for (const auto i : owned)
-              r[i] = std::sin(0.01 * i * (step + 1)) + 0.3;
-            r.compress(VectorOperation::insert);
+            MovingChain::right_hand_side(r, owned, step);
             solver.solve(L, x, r, space);
 
-            TrilinosWrappers::SparseMatrix A;
-            L.assemble_sum(A, owned, comm);
-            lac::MumpsFactorisation direct;
-            direct.factorise(A, "J + P^T C P");
-            direct.solve(x_direct, r);
-            Vector e = x;
-            e -= x_direct;
-            difference = std::max(difference, e.linfty_norm() / x_direct.linfty_norm());
+            difference = std::max(difference, L.difference_to_direct_solve(x, r, owned, comm));
           }
         const auto counts = solver.dense_system_counts();
         out << (space == lac::CapacitanceSpace::solid_points ? "points" : "band  ")

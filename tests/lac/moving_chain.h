@@ -18,6 +18,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <ifem/lac/added_operator.h>
+#include <ifem/lac/mumps_factorisation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -140,9 +141,7 @@ namespace ifem::test
             for (std::size_t b = P.offsets[it->column()]; b < P.offsets[it->column() + 1]; ++b)
               L[{P.columns[a], P.columns[b]}] += P.values[a] * it->value() * P.values[b];
       TrilinosWrappers::SparsityPattern sp(owned, comm);
-      for (const auto i : owned)
-        for (const auto j : stencil(i))
-          sp.add(i, j);
+      add_stencil_pattern(sp, owned);
       for (const auto &[ij, v] : L)
         if (owned.is_element(ij.first))
           sp.add(ij.first, ij.second);
@@ -153,6 +152,72 @@ namespace ifem::test
         if (owned.is_element(ij.first))
           A.add(ij.first, ij.second, v);
       A.compress(VectorOperation::add);
+    }
+
+    /**
+     * The largest entry of @p x minus the direct solution of (J + P^T C P) x = @p r (J the
+     * stencil, rows @p owned), relative to the direct solution's largest entry.
+     */
+    double
+    difference_to_direct_solve(const TrilinosWrappers::MPI::Vector &x,
+                               const TrilinosWrappers::MPI::Vector &r,
+                               const IndexSet                      &owned,
+                               const MPI_Comm                       comm) const
+    {
+      TrilinosWrappers::SparseMatrix A;
+      assemble_sum(A, owned, comm);
+      lac::MumpsFactorisation direct;
+      direct.factorise(A, "J + P^T C P");
+      TrilinosWrappers::MPI::Vector x_direct(owned, comm);
+      direct.solve(x_direct, r);
+      TrilinosWrappers::MPI::Vector e = x;
+      e -= x_direct;
+      return e.linfty_norm() / x_direct.linfty_norm();
+    }
+
+    /** The right-hand side of step @p step, its rows @p owned. */
+    static void
+    right_hand_side(TrilinosWrappers::MPI::Vector &r,
+                    const IndexSet                &owned,
+                    const unsigned int             step)
+    {
+      for (const auto i : owned)
+        r[i] = std::sin(0.01 * i * (step + 1)) + 0.3;
+      r.compress(VectorOperation::insert);
+    }
+
+    /** This rank's rows of the grid: a contiguous share of the N. */
+    static IndexSet
+    owned_rows(const MPI_Comm comm)
+    {
+      const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
+      const unsigned int rank  = Utilities::MPI::this_mpi_process(comm);
+      IndexSet           owned(N);
+      owned.add_range(N * rank / ranks, N * (rank + 1) / ranks);
+      return owned;
+    }
+
+    /** J, the stencil matrix, its rows @p owned. */
+    static void
+    make_stencil_matrix(TrilinosWrappers::SparseMatrix &J,
+                        const IndexSet                 &owned,
+                        const MPI_Comm                  comm)
+    {
+      TrilinosWrappers::SparsityPattern sp(owned, comm);
+      add_stencil_pattern(sp, owned);
+      sp.compress();
+      J.reinit(sp);
+      add_stencil(J, owned);
+      J.compress(VectorOperation::add);
+    }
+
+    /** The stencil's entries of the rows @p owned into @p sp. */
+    static void
+    add_stencil_pattern(TrilinosWrappers::SparsityPattern &sp, const IndexSet &owned)
+    {
+      for (const auto i : owned)
+        for (const auto j : stencil(i))
+          sp.add(i, j);
     }
 
     static std::vector<types::global_dof_index>
