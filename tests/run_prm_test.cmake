@@ -14,11 +14,12 @@ if(PRM)
   get_filename_component(SOURCE_DIR ${PRM} DIRECTORY)
   configure_file(${PRM} ${WORKDIR}/${_prm_name} @ONLY)
   set(_command ${IFEM} --no-timing ${_prm_name})
-  # a set-up run first, in the same directory (e.g. the run whose checkpoint is resumed)
-  if(SETUP_PRM)
-    configure_file(${SOURCE_DIR}/${SETUP_PRM}.prm ${WORKDIR}/${SETUP_PRM}.prm @ONLY)
-    set(_setup_command ${IFEM} --no-timing ${SETUP_PRM}.prm)
-  endif()
+  # set-up runs first, in turn, in the same directory (e.g. the run whose checkpoint is
+  # resumed); SETUP_PRM names them separated by commas
+  string(REPLACE "," ";" _setups "${SETUP_PRM}")
+  foreach(_setup ${_setups})
+    configure_file(${SOURCE_DIR}/${_setup}.prm ${WORKDIR}/${_setup}.prm @ONLY)
+  endforeach()
 else()
   set(_command ${IFEM})
 endif()
@@ -29,20 +30,21 @@ if(NOT NPROC EQUAL 0)
   set(_command ${MPIEXEC} -np ${NPROC} ${_command})
 endif()
 
-if(_setup_command)
+foreach(_setup ${_setups})
+  set(_setup_command ${IFEM} --no-timing ${_setup}.prm)
   if(NOT NPROC EQUAL 0)
     set(_setup_command ${MPIEXEC} -np ${NPROC} ${_setup_command})
   endif()
   execute_process(COMMAND ${_setup_command}
     WORKING_DIRECTORY ${WORKDIR}
-    OUTPUT_FILE ${WORKDIR}/setup_output
-    ERROR_FILE ${WORKDIR}/setup_output
+    OUTPUT_FILE ${WORKDIR}/setup_output_${_setup}
+    ERROR_FILE ${WORKDIR}/setup_output_${_setup}
     RESULT_VARIABLE _setup_status)
   if(NOT _setup_status EQUAL 0)
-    file(READ ${WORKDIR}/setup_output _setup_output)
-    message(FATAL_ERROR "the set-up run ${SETUP_PRM}.prm exited with status ${_setup_status}:\n${_setup_output}")
+    file(READ ${WORKDIR}/setup_output_${_setup} _setup_output)
+    message(FATAL_ERROR "the set-up run ${_setup}.prm exited with status ${_setup_status}:\n${_setup_output}")
   endif()
-endif()
+endforeach()
 
 if(NPROC EQUAL 0)
   execute_process(COMMAND ${_command}

@@ -4,6 +4,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/parsed_function.h>
 #include <ifem/base/step_agreement.h>
 #include <ifem/coupling/coupling_operator.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -63,6 +64,13 @@ namespace ifem
                        "Coupling/Points: quadrature coupling points need IFEM/Coupling scheme "
                        "= explicit in this version (the semi-implicit operator is built on the "
                        "solid's nodes); use Points = nodes");
+      IFEM_CHECK_INPUT(scene.refine_on_resume.empty() || !mesh_adaptation.enabled(),
+                       "Checkpoint/Refine fluid on resume: only for a fixed fluid grid (the "
+                       "mesh adaptation's criterion decides the adapted mesh's cells); use "
+                       "Mesh adaptation/Levels = 0, or more Levels instead");
+      IFEM_CHECK_INPUT(scene.refine_on_resume.empty() || !ifem_parameters.time_step_from_bound,
+                       "Checkpoint/Refine fluid on resume: the resumed run keeps the "
+                       "checkpoint's time step; set IFEM/Time step choice = given");
       if (mesh_adaptation.enabled())
         {
           IFEM_CHECK_INPUT(fluid_grid.local_refinement.empty(),
@@ -424,17 +432,26 @@ namespace ifem
       output.add_series("particles", true, fields.count("particles") > 0);
 
       // a restart continues from the checkpoint: the solver's state and the output series
-      const std::vector<double> signature = {double(Utilities::MPI::n_mpi_processes(
-                                               mpi_communicator)),
-                                             double(fluid.n_dofs()),
-                                             double(model.solid->n_dofs()),
-                                             dt,
-                                             scene.start_time};
-      AdaptationRecord          adaptation;
+      std::vector<double> signature = {double(
+                                         Utilities::MPI::n_mpi_processes(mpi_communicator)),
+                                       double(fluid.n_dofs()),
+                                       double(model.solid->n_dofs()),
+                                       dt,
+                                       scene.start_time};
+      AdaptationRecord    adaptation;
       if (model.refinement)
         adaptation.add(fluid, 0);
       const unsigned int first_step =
-        scene.resume ? resume(solver, output, signature, adaptation) + 1 : 1;
+        scene.resume ? resume(solver, fluid, output, signature, adaptation) + 1 : 1;
+      if (!scene.refine_on_resume.empty())
+        {
+          // this run's checkpoints: those of a scene with the refined grid
+          signature[1] = fluid.n_dofs();
+          // the start-up report and guard again, for the finer fluid grid and the resumed
+          // solid (the time step stays: IFEM/Time step choice = given)
+          pcout << "On the refined fluid grid, at the resumed state:\n";
+          choose_time_step(model, timer);
+        }
       const unsigned int n_steps =
         static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
       // a checkpoint past the end leaves nothing to run (and no steps to time)
@@ -613,10 +630,11 @@ namespace ifem
 
     template <int dim>
     unsigned int
-    IFEMScene<dim>::resume(IFEMSolver<dim>           &solver,
-                           SceneOutput<dim>          &output,
-                           const std::vector<double> &signature,
-                           AdaptationRecord          &adaptation)
+    IFEMScene<dim>::resume(IFEMSolver<dim>                &solver,
+                           const fluid::NavierStokes<dim> &fluid,
+                           SceneOutput<dim>               &output,
+                           const std::vector<double>      &signature,
+                           AdaptationRecord               &adaptation)
     {
       unsigned int             step    = 0;
       const io::CheckpointData resumed = output.read_checkpoint(
@@ -634,6 +652,30 @@ namespace ifem
         adaptation.from_array(counts->second);
       pcout << "  resumed from " << output.checkpoint_file() << " at step " << step
             << ", t = " << std::setprecision(6) << solver.time() << "\n";
+      if (!scene.refine_on_resume.empty())
+        {
+          std::vector<std::shared_ptr<const Function<dim>>> indicators;
+          for (const auto &expression :
+               Utilities::split_string_list(scene.refine_on_resume, '|'))
+            indicators.push_back(make_parsed_function<dim>(
+              expression, 1, {}, "Checkpoint/Refine fluid on resume"));
+          const auto cells =
+            fluid.get_dof_handler().get_triangulation().n_global_active_cells();
+          const auto         dofs   = fluid.n_dofs();
+          const auto         before = fluid.energy_and_divergence();
+          const unsigned int passes = solver.refine_fluid_where(indicators);
+          IFEM_CHECK_INPUT(passes > 0,
+                           "Checkpoint/Refine fluid on resume: no expression is positive at "
+                           "a cell centre of the fluid grid; nothing refined");
+          const auto after = fluid.energy_and_divergence();
+          pcout << "  fluid refined on resume (Checkpoint/Refine fluid on resume, " << passes
+                << " pass" << (passes > 1 ? "es" : "") << "): " << cells << " -> "
+                << fluid.get_dof_handler().get_triangulation().n_global_active_cells()
+                << " cells, " << dofs << " -> " << fluid.n_dofs() << " DoFs; (1/2) int |v|^2 "
+                << std::setprecision(10) << before.first << " -> " << after.first
+                << ", ||div v|| " << std::setprecision(4) << before.second << " -> "
+                << after.second << "\n";
+        }
       return step;
     }
 

@@ -148,6 +148,20 @@ namespace ifem
           "scene, same meshes, same number of MPI ranks) to Time/End time; the "
           "CSV and PVD series of the earlier run are continued, and the numbers "
           "are those of an uninterrupted run.");
+        prm.add_parameter(
+          "Refine fluid on resume",
+          refine_on_resume,
+          "IFEM scenes with Resume and a fixed fluid grid (no Mesh adaptation): after "
+          "reading the checkpoint, refine the fluid grid once per expression, in turn, "
+          "where an expression of the cell centre (x, y, z) is positive (as Fluid "
+          "grid/Local refinement, several separated by '|'), the fluid's state "
+          "interpolated onto the finer grid (exact: its space contains the coarser one). "
+          "It starts a finer run from a coarser one's developed state. The coordinates "
+          "are those of the grid as made (after its vertex transformation); without a "
+          "vertex transformation, the checkpoints of the refined run resume with these "
+          "expressions appended to Fluid grid/Local refinement and this left empty. "
+          "Empty: none.",
+          Patterns::Anything());
       }
       prm.leave_subsection();
 
@@ -217,6 +231,8 @@ namespace ifem
       IFEM_CHECK_INPUT(kind == "ifem" || (checkpoint_interval == 0 && !resume),
                        "Checkpoint: only IFEM scenes (Scene/Kind = ifem) write and resume "
                        "checkpoints");
+      IFEM_CHECK_INPUT(refine_on_resume.empty() || resume,
+                       "Checkpoint/Refine fluid on resume: needs Checkpoint/Resume = true");
       IFEM_CHECK_INPUT(
         refine_mesh || halve_time_step || convergence_cycles == 1,
         "Verification: a convergence study must refine the mesh or the time step");

@@ -129,6 +129,38 @@ namespace ifem
 
 
     template <int dim>
+    std::pair<double, double>
+    NavierStokes<dim>::energy_and_divergence() const
+    {
+      const QGauss<dim>                    quadrature(parameters.velocity_degree + 1);
+      FEValues<dim>                        values(mapping,
+                           fe,
+                           quadrature,
+                           update_values | update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     velocity(0);
+      std::vector<Tensor<1, dim>>          v(quadrature.size());
+      std::vector<double>                  div(quadrature.size());
+      double                               energy = 0, divergence = 0;
+      const TrilinosWrappers::MPI::Vector &u = solution();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            values.reinit(cell);
+            values[velocity].get_function_values(u, v);
+            values[velocity].get_function_divergences(u, div);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                energy += 0.5 * v[q] * v[q] * values.JxW(q);
+                divergence += div[q] * div[q] * values.JxW(q);
+              }
+          }
+      return {Utilities::MPI::sum(energy, mpi_communicator),
+              std::sqrt(Utilities::MPI::sum(divergence, mpi_communicator))};
+    }
+
+
+
+    template <int dim>
     std::array<double, 3>
     NavierStokes<dim>::errors_against(const Function<dim> &exact_solution) const
     {
@@ -179,7 +211,7 @@ namespace ifem
       TrilinosWrappers::MPI::Vector shifted_ghosted(locally_owned_dofs,
                                                     locally_relevant_dofs,
                                                     mpi_communicator);
-      shifted_ghosted = shifted;
+      shifted_ghosted   = shifted;
       const double p_l2 = error(shifted_ghosted, VectorTools::L2_norm, pressure_mask);
       return {{u_l2, u_h1, p_l2}};
     }
@@ -211,10 +243,11 @@ namespace ifem
 
 
 
-#define IFEM_INSTANTIATE(dim)                                                              \
-  template double                NavierStokes<dim>::pressure_at(const Point<dim> &) const; \
-  template std::array<double, 3> NavierStokes<dim>::errors_against(const Function<dim> &)  \
-    const;                                                                                 \
+#define IFEM_INSTANTIATE(dim)                                                                  \
+  template double                    NavierStokes<dim>::pressure_at(const Point<dim> &) const; \
+  template std::pair<double, double> NavierStokes<dim>::energy_and_divergence() const;         \
+  template std::array<double, 3>     NavierStokes<dim>::errors_against(const Function<dim> &)  \
+    const;                                                                                     \
   template void NavierStokes<dim>::attach_output(DataOut<dim> &) const;
 
     IFEM_INSTANTIATE(2)

@@ -69,10 +69,9 @@ namespace ifem
   template <int dim>
   unsigned int
   IFEMSolver<dim>::refine_fluid_mesh(
-    const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark)
+    const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark,
+    const unsigned int max_passes)
   {
-    const unsigned int max_passes =
-      2 * (refinement->top_level() - refinement->base_level()) + 2;
     unsigned int passes = 0;
     for (;;)
       {
@@ -115,23 +114,69 @@ namespace ifem
 
   template <int dim>
   unsigned int
+  IFEMSolver<dim>::regrid_pass_limit() const
+  {
+    return 2 * (refinement->top_level() - refinement->base_level()) + 2;
+  }
+
+
+
+  template <int dim>
+  unsigned int
   IFEMSolver<dim>::adapt_to_solid()
   {
     const auto         boxes  = current_cell_boxes(solid);
-    const unsigned int passes = refine_fluid_mesh([&](const unsigned int pass) {
-      // a pass while cells must be refined (the solid's kernels need them), and the first
-      // also when only coarsening is flagged (behind the solid: the next regrid takes what
-      // this one leaves)
-      auto flagged = refinement->mark(boxes);
-      if (pass > 0 && !flagged.refine && flagged.coarsen)
-        {
-          for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
-            cell->clear_coarsen_flag(); // left for the next regrid
-          flagged.coarsen = false;
-        }
-      return flagged;
-    });
+    const unsigned int passes = refine_fluid_mesh(
+      [&](const unsigned int pass) {
+        // a pass while cells must be refined (the solid's kernels need them), and the first
+        // also when only coarsening is flagged (behind the solid: the next regrid takes what
+        // this one leaves)
+        auto flagged = refinement->mark(boxes);
+        if (pass > 0 && !flagged.refine && flagged.coarsen)
+          {
+            for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
+              cell->clear_coarsen_flag(); // left for the next regrid
+            flagged.coarsen = false;
+          }
+        return flagged;
+      },
+      regrid_pass_limit());
     refinement->remember(current_points());
+    return passes;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  IFEMSolver<dim>::refine_fluid_where(
+    const std::vector<std::shared_ptr<const Function<dim>>> &indicators)
+  {
+    Assert(!refinement,
+           ExcMessage("refine_fluid_where() is for a fixed fluid mesh: the mesh adaptation's "
+                      "criterion would undo it"));
+    const MPI_Comm comm = fluid.get_dof_handler().get_communicator();
+    unsigned int next = 0; // the indicator of the next pass (one that flags no cell is skipped)
+    const unsigned int passes = refine_fluid_mesh(
+      [&](const unsigned int) {
+        typename SolidFollowingRefinement<dim>::Flagged flagged;
+        while (next < indicators.size() && !flagged.refine)
+          {
+            bool any = false;
+            for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
+              if (cell->is_locally_owned() && indicators[next]->value(cell->center()) > 0)
+                {
+                  cell->set_refine_flag();
+                  any = true;
+                }
+            ++next;
+            flagged.refine = Utilities::MPI::logical_or(any, comm);
+          }
+        return flagged;
+      },
+      indicators.size());
+    if (passes > 0)
+      attach_to_new_mesh();
     return passes;
   }
 
@@ -634,21 +679,14 @@ namespace ifem
   IFEMSolver<dim>::save(io::CheckpointData &data) const
   {
     const State state = get_state();
-    if (refinement)
-      {
-        // by cell: the restart's mesh has these cells, numbered in another order
-        const auto &dofs               = fluid.get_dof_handler();
-        data.texts["ifem/fluid cells"] = io::CellValues<dim>::cell_ids(dofs);
-        data.arrays["ifem/fluid present by cell"] =
-          io::CellValues<dim>::store(dofs, io::gather(state.fluid.present));
-        data.arrays["ifem/fluid old by cell"] =
-          io::CellValues<dim>::store(dofs, io::gather(state.fluid.old));
-      }
-    else
-      {
-        data.arrays["ifem/fluid present"] = io::gather(state.fluid.present);
-        data.arrays["ifem/fluid old"]     = io::gather(state.fluid.old);
-      }
+    // by cell: the restart's mesh has these cells, but after regrids (or a refinement on
+    // resume) may number their DoFs in another order
+    const auto &dofs               = fluid.get_dof_handler();
+    data.texts["ifem/fluid cells"] = io::CellValues<dim>::cell_ids(dofs);
+    data.arrays["ifem/fluid present by cell"] =
+      io::CellValues<dim>::store(dofs, io::gather(state.fluid.present));
+    data.arrays["ifem/fluid old by cell"] =
+      io::CellValues<dim>::store(dofs, io::gather(state.fluid.old));
     data.arrays["ifem/fluid clock"]          = {state.fluid.time,
                                                 state.fluid.last_dt,
                                                 double(state.fluid.n_steps)};
@@ -681,7 +719,8 @@ namespace ifem
     if (!refinement)
       return;
     const unsigned int passes = refine_fluid_mesh(
-      [&](const unsigned int) { return refinement->mark_towards(record->second); });
+      [&](const unsigned int) { return refinement->mark_towards(record->second); },
+      regrid_pass_limit());
     IFEM_CHECK_INPUT(refinement->matches(record->second),
                      "Checkpoint/Resume: the checkpoint's adapted fluid mesh is not one this "
                      "scene's fluid grid and Mesh adaptation/Levels can make");

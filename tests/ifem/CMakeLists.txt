@@ -13,6 +13,13 @@ ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)
 ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME restart_past_end SETUP restart_first_half EXIT 1)
+# the fluid grid refined on resume (Checkpoint/Refine fluid on resume), and the checkpoint
+# of such a run resumed on a grid made with the refinement
+ifem_add_prm_test(NAME restart_refined SETUP restart_refined_first_half ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_refined SETUP restart_refined_first_half NPROC 2 ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_refined_resume
+  SETUP restart_refined_first_half,restart_refined_half ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_refined_unstable SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
 # (J of the inverted cell to 3 digits: it is the value of an exponentially growing

@@ -84,35 +84,6 @@ namespace
     }
   };
 
-  /** (1/2) int |v|^2 and ||div v||_L2. */
-  std::pair<double, double>
-  measure(const fluid::NavierStokes<2> &fluid)
-  {
-    QGauss<2>                        quadrature(4);
-    FEValues<2>                      values(fluid.get_mapping(),
-                       fluid.get_fe(),
-                       quadrature,
-                       update_values | update_gradients | update_JxW_values);
-    const FEValuesExtractors::Vector velocity(0);
-    std::vector<Tensor<1, 2>>        v(quadrature.size());
-    std::vector<double>              div(quadrature.size());
-    double                           energy = 0, divergence = 0;
-    for (const auto &cell : fluid.get_dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          values.reinit(cell);
-          values[velocity].get_function_values(fluid.solution(), v);
-          values[velocity].get_function_divergences(fluid.solution(), div);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              energy += 0.5 * v[q] * v[q] * values.JxW(q);
-              divergence += div[q] * div[q] * values.JxW(q);
-            }
-        }
-    return {Utilities::MPI::sum(energy, MPI_COMM_WORLD),
-            std::sqrt(Utilities::MPI::sum(divergence, MPI_COMM_WORLD))};
-  }
-
   /**
    * Whether every solid node lies in a top-level cell (on the rank that owns the cell) and
    * the level of the cell around @p probe: collective.
@@ -172,7 +143,7 @@ namespace
     fluid::NavierStokes<2>       fluid(tria, fluid_parameters, boundary_conditions, timer);
     fluid.setup(0);
     fluid.set_initial_velocity(Vortex());
-    const auto base = measure(fluid);
+    const auto base = fluid.energy_and_divergence();
 
     GridDescription solid_grid;
     solid_grid.generator           = "hyper_ball";
@@ -207,7 +178,7 @@ namespace
     const Point<2> start(0.5, 1.5);
     auto           report = [&](const std::string &label) {
       const auto [all_top, probe_level] = levels(tria, solid, start, refinement.top_level());
-      const auto m                      = measure(fluid);
+      const auto m                      = fluid.energy_and_divergence();
       pcout << label << ": " << tria.n_global_active_cells()
             << " cells, solid nodes in top-level (" << refinement.top_level()
             << ") cells: " << (all_top ? "yes" : "no") << ", level at the start centre "

@@ -46,6 +46,8 @@ namespace ifem
 
       unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
       bool         resume              = false; ///< from `OUTPUT_DIRECTORY/checkpoint.bin`
+      /** Expressions separated by '|': the fixed fluid mesh refined after a resume. */
+      std::string refine_on_resume;
 
       double agreement_timeout = 60; ///< seconds a failed rank waits for the others
       StepAgreement::FaultInjection fault_injection; ///< for tests of the failure path

@@ -272,6 +272,13 @@ namespace ifem
       double
       pressure_at(const Point<dim> &point) const;
 
+      /**
+       * The kinetic energy per unit density, (1/2) int |v|^2, and ||div v||_L2 of the
+       * current solution. Collective.
+       */
+      std::pair<double, double>
+      energy_and_divergence() const;
+
       /** L2 error of velocity, H1 seminorm error of velocity and L2 error of pressure. */
       std::array<double, 3>
       errors_against(const Function<dim> &exact_solution) const;

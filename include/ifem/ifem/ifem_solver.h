@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/lac/trilinos_vector.h>
@@ -239,6 +240,17 @@ namespace ifem
     void
     load(const io::CheckpointData &data);
 
+    /**
+     * Refines a fixed fluid mesh (no mesh adaptation) once per indicator, in turn, where the
+     * indicator is positive at a cell's centre, as `Fluid grid/Local refinement` does when
+     * the grid is made; the fluid's state is carried over (interpolated into the finer
+     * space, which contains the coarser one: exact) and the coupling attached to the new
+     * mesh. For a finer run started from a coarser one's developed state. Collective;
+     * returns the number of passes that refined cells.
+     */
+    unsigned int
+    refine_fluid_where(const std::vector<std::shared_ptr<const Function<dim>>> &indicators);
+
   private:
     /** Eq. 23a (step 2) with the tethers, at the current configuration; @p dt is the
      * step that led to it (for the acceleration; 0: none yet). */
@@ -286,11 +298,15 @@ namespace ifem
      * Refines and coarsens the fluid mesh as @p mark flags it (its argument: the number of
      * passes made) until it flags nothing or a pass changes nothing, and rebuilds what
      * refers to the fluid mesh (the coupling's node table, the fluid-sized vectors; not the
-     * particles: reinit() them). Returns the number of passes.
+     * particles: reinit() them). At most @p max_passes passes; returns their number.
      */
     unsigned int
     refine_fluid_mesh(
-      const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark);
+      const std::function<typename SolidFollowingRefinement<dim>::Flagged(unsigned int)> &mark,
+      const unsigned int max_passes);
+    /** The most passes a regrid of the mesh adaptation makes: two per level added, and two. */
+    unsigned int
+    regrid_pass_limit() const;
     /** Adapts the fluid mesh to the solid's current position (the refinement's criterion). */
     unsigned int
     adapt_to_solid();
