@@ -448,14 +448,18 @@ namespace ifem
           // this run's checkpoints: those of a scene with the refined grid
           signature[1] = fluid.n_dofs();
           // the start-up report and guard again, for the finer fluid grid and the resumed
-          // solid (the time step stays: IFEM/Time step choice = given)
+          // solid, at the run's time step
           pcout << "On the refined fluid grid, at the resumed state:\n";
           choose_time_step(model, timer);
         }
+      // the steps to the end from where the run starts (a resumed run may take another
+      // time step than the checkpoint's: Checkpoint/Allow another time step)
+      const double       from  = scene.resume ? solver.time() : scene.start_time;
+      const double       to_go = std::max(scene.end_time - from, 0.);
       const unsigned int n_steps =
-        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+        first_step - 1 + static_cast<unsigned int>(std::ceil(to_go / dt - 1e-9));
       // a checkpoint past the end leaves nothing to run (and no steps to time)
-      if (first_step > n_steps + 1)
+      if (from > scene.end_time + 1e-9 * dt)
         {
           std::ostringstream message;
           message << "Time/End time = " << scene.end_time
@@ -645,13 +649,17 @@ namespace ifem
             << " solid DoFs, dt = " << v[3] << ", start time " << v[4];
           return d.str();
         },
-        step);
+        step,
+        scene.another_time_step ? std::vector<unsigned int>{3} : std::vector<unsigned int>{});
       solver.load(resumed);
       if (const auto counts = resumed.arrays.find("scene/adaptation");
           counts != resumed.arrays.end())
         adaptation.from_array(counts->second);
       pcout << "  resumed from " << output.checkpoint_file() << " at step " << step
             << ", t = " << std::setprecision(6) << solver.time() << "\n";
+      if (const double then = resumed.array("scene/signature")[3]; then != signature[3])
+        pcout << "  time step changed on resume (Checkpoint/Allow another time step): dt = "
+              << then << " -> " << signature[3] << "\n";
       if (!scene.refine_on_resume.empty())
         {
           std::vector<std::shared_ptr<const Function<dim>>> indicators;

@@ -109,16 +109,21 @@ namespace ifem
     SceneOutput<dim>::read_checkpoint(
       const std::vector<double>                                     &signature,
       const std::function<std::string(const std::vector<double> &)> &describe,
-      unsigned int                                                  &step)
+      unsigned int                                                  &step,
+      const std::vector<unsigned int>                               &free_entries)
     {
       const std::string  file = checkpoint_file();
       io::CheckpointData data = io::CheckpointData::read(file, comm);
       const auto        &then = data.array("scene/signature");
-      IFEM_CHECK_INPUT(then == signature,
+      auto               now  = signature;
+      for (const auto i : free_entries)
+        if (i < now.size() && i < then.size())
+          now[i] = then[i];
+      IFEM_CHECK_INPUT(then == now,
                        "Checkpoint/Resume: " + file + " was written by another scene (" +
                          describe(then) + "; this one: " + describe(signature) +
-                         "): resume with the same scene, meshes, time step and number of "
-                         "ranks");
+                         "): resume with the same scene, meshes, time step (or "
+                         "Checkpoint/Allow another time step = true) and number of ranks");
       step = static_cast<unsigned int>(data.array("scene/step")[0]);
       for (auto &s : all_series)
         {

@@ -149,6 +149,14 @@ namespace ifem
           "CSV and PVD series of the earlier run are continued, and the numbers "
           "are those of an uninterrupted run.");
         prm.add_parameter(
+          "Allow another time step",
+          another_time_step,
+          "IFEM scenes with Resume: continue with Time/Time step although the checkpoint "
+          "was written with another one (otherwise refused). The fluid's BDF2 takes its "
+          "variable-step coefficients in the first step (and its extrapolation of the "
+          "convection), the solid's update is a one-step scheme; the steps are counted on "
+          "from the checkpoint's. For a convergence study in dt from a developed state.");
+        prm.add_parameter(
           "Refine fluid on resume",
           refine_on_resume,
           "IFEM scenes with Resume and a fixed fluid grid (no Mesh adaptation): after "
@@ -231,6 +239,8 @@ namespace ifem
       IFEM_CHECK_INPUT(kind == "ifem" || (checkpoint_interval == 0 && !resume),
                        "Checkpoint: only IFEM scenes (Scene/Kind = ifem) write and resume "
                        "checkpoints");
+      IFEM_CHECK_INPUT(!another_time_step || resume,
+                       "Checkpoint/Allow another time step: needs Checkpoint/Resume = true");
       IFEM_CHECK_INPUT(refine_on_resume.empty() || resume,
                        "Checkpoint/Refine fluid on resume: needs Checkpoint/Resume = true");
       IFEM_CHECK_INPUT(

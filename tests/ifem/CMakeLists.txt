@@ -13,6 +13,7 @@ ifem_add_prm_test(NAME ifem_leaves_domain_stops EXIT 2)
 ifem_add_prm_test(NAME restart_resume SETUP restart_first_half ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME restart_wrong_time_step SETUP restart_first_half EXIT 1)
 ifem_add_prm_test(NAME restart_past_end SETUP restart_first_half EXIT 1)
+ifem_add_prm_test(NAME restart_new_time_step SETUP restart_first_half ABS 1e-10 REL 1e-6)
 # the fluid grid refined on resume (Checkpoint/Refine fluid on resume), and the checkpoint
 # of such a run resumed on a grid made with the refinement
 ifem_add_prm_test(NAME restart_refined SETUP restart_refined_first_half ABS 1e-10 REL 1e-6)

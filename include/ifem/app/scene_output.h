@@ -130,7 +130,8 @@ namespace ifem
       io::CheckpointData
       read_checkpoint(const std::vector<double>                                     &signature,
                       const std::function<std::string(const std::vector<double> &)> &describe,
-                      unsigned int                                                  &step);
+                      unsigned int                                                  &step,
+                      const std::vector<unsigned int> &free_entries = {});
 
       /** The listed series' files, each prefixed by @p prefix and a space before it. */
       std::string

@@ -46,6 +46,8 @@ namespace ifem
 
       unsigned int checkpoint_interval = 0;     ///< steps between checkpoints; 0: none
       bool         resume              = false; ///< from `OUTPUT_DIRECTORY/checkpoint.bin`
+      /** Resume with Time/Time step even if the checkpoint was written with another. */
+      bool another_time_step = false;
       /** Expressions separated by '|': the fixed fluid mesh refined after a resume. */
       std::string refine_on_resume;
 
