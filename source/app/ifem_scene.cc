@@ -69,8 +69,10 @@ namespace ifem
                        "mesh adaptation's criterion decides the adapted mesh's cells); use "
                        "Mesh adaptation/Levels = 0, or more Levels instead");
       IFEM_CHECK_INPUT(scene.refine_on_resume.empty() || !ifem_parameters.time_step_from_bound,
-                       "Checkpoint/Refine fluid on resume: the resumed run keeps the "
-                       "checkpoint's time step; set IFEM/Time step choice = given");
+                       "Checkpoint/Refine fluid on resume: the explicit coupling's bound "
+                       "changes with the refinement; give the time step (IFEM/Time step "
+                       "choice = given, Time/Time step, with Checkpoint/Allow another time "
+                       "step if it is not the checkpoint's)");
       if (mesh_adaptation.enabled())
         {
           IFEM_CHECK_INPUT(fluid_grid.local_refinement.empty(),
@@ -836,6 +838,11 @@ namespace ifem
                 << (stats.symmetrised > 0 ? "; " + std::to_string(stats.symmetrised) +
                                               " of them with C's symmetric part" :
                                             std::string())
+                << (stats.unsymmetric_retries > 0 ?
+                      "; " + std::to_string(stats.unsymmetric_retries) +
+                        " solve(s) repeated with the true J + L factorised, which every "
+                        "later factorisation is" :
+                      std::string())
                 << "); " << stats.capacitance_solves << " capacitance solves ("
                 << stats.capacitance_band_solves
                 << " in the fluid band's space; the last of size " << stats.capacitance_size

@@ -216,13 +216,16 @@ namespace ifem
       // state) the preconditioner takes C's symmetric part, so that it is factorised as
       // L D L^T: half the factors and their flops, for an iteration or two more. The
       // solution is the same to GMRES's tolerance. (C's test on each rank's copy, the answer
-      // the same on all: MUMPS's mode is.)
+      // the same on all: MUMPS's mode is.) When C's skew part is large, that preconditioner
+      // may fail: solve_by_gmres() then factorises the true J + L, here and from then on.
       const bool J_symmetric =
         coupled_solver.calls_mumps() && MumpsFactorisation::is_symmetric(J);
       const bool C_symmetric =
         J_symmetric && Utilities::MPI::min(int(is_symmetric(op->middle_matrix())), comm) == 1;
+      const bool symmetrise  = J_symmetric && !C_symmetric && !symmetrised_failed;
+      factorised_symmetrised = symmetrise;
       SparseMatrix<double> C_symmetric_part;
-      if (J_symmetric && !C_symmetric)
+      if (symmetrise)
         {
           const SparseMatrix<double> &C_op = op->middle_matrix();
           C_symmetric_part.reinit(C_op.get_sparsity_pattern());
@@ -233,8 +236,7 @@ namespace ifem
                                    0.5 * (it->value() + C_op.el(it->column(), i)));
           ++statistics_.symmetrised;
         }
-      const SparseMatrix<double> &C =
-        J_symmetric && !C_symmetric ? C_symmetric_part : op->middle_matrix();
+      const SparseMatrix<double> &C = symmetrise ? C_symmetric_part : op->middle_matrix();
       std::vector<types::global_dof_index>                      row_dofs, columns;
       std::vector<double>                                       row_weights, CP;
       std::unordered_map<types::global_dof_index, unsigned int> slot;
@@ -279,7 +281,7 @@ namespace ifem
           // which took 0.45-0.69 s of the 1.3-1.4 s per factorisation on Turek-Hron FSI2
           // through Amesos. A symmetric J and C (or C's symmetric part, above) give a
           // symmetric J + L: L D L^T on one triangle, with the AMD ordering (Ordering::amd).
-          const bool          symmetric = J_symmetric;
+          const bool          symmetric = J_symmetric && (C_symmetric || symmetrise);
           std::vector<int>    rows_1, columns_1;
           std::vector<double> entries;
           MumpsFactorisation::append_entries(J, symmetric, rows_1, columns_1, entries);
@@ -393,6 +395,15 @@ namespace ifem
             }
           catch (const SolverControl::NoConvergence &e)
             {
+              if (fresh && factorised_symmetrised)
+                {
+                  // C's symmetric part does not precondition the true J + L well enough
+                  // (C's skew part has grown): factorise J + L as it is, now and from now on
+                  symmetrised_failed = true;
+                  ++statistics_.unsymmetric_retries;
+                  factorise(J);
+                  continue;
+                }
               if (fresh)
                 throw RunAborted(
                   "fluid: GMRES on the system with the added operator (the semi-implicit "

@@ -7,11 +7,16 @@
 // - C with a skew part (0.3 of the chain's stiffness, as the tangent of a law without a
 //   strain energy has): with MUMPS the factorisation, GMRES's preconditioner, takes C's
 //   symmetric part (every factorisation, asserted by "all"), and GMRES still converges to
-//   the unsymmetric system's solution; with Amesos_Klu the true J + L is factorised (none).
+//   the unsymmetric system's solution; with Amesos_Klu the true J + L is factorised (none);
+// - C with a skew part 30 times the chain's stiffness and GMRES limited to 12 iterations:
+//   the first solve fails with the factorisation of C's symmetric part and is repeated with
+//   the true J + L factorised (1 solve repeated), and every later
+//   factorisation is of the true J + L ("some" of them with the symmetric part: the first).
 // Printed: the largest relative difference to the direct solve over the steps (one digit;
 // ABS 1e-9 asserts it below 1e-9: GMRES's tolerance is 1e-12 relative), which factorisations
-// took C's symmetric part (independent: all, or none), and the factorisations and GMRES
-// iterations (regression values). Runs on 1 and 2 ranks against the same output.
+// took C's symmetric part (independent: all, none, or the first only), the solves repeated
+// with the true J + L, and the factorisations and GMRES iterations (regression values).
+// Runs on 1 and 2 ranks against the same output.
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/index_set.h>
@@ -68,9 +73,13 @@ main(int argc, char **argv)
   // renewed after a solve of more than 10 iterations: a rule that does not depend on the
   // machine's timing (the automatic one measures), so that the counts are reproducible
   settings.refactorisation_iterations = 10;
-  for (const auto &[skew, package] : std::vector<std::pair<double, std::string>>{
-         {0., "Amesos_Mumps"}, {300., "Amesos_Mumps"}, {300., "Amesos_Klu"}})
+  for (const auto &[skew, package] :
+       std::vector<std::pair<double, std::string>>{{0., "Amesos_Mumps"},
+                                                   {300., "Amesos_Mumps"},
+                                                   {300., "Amesos_Klu"},
+                                                   {3e4, "Amesos_Mumps"}})
     {
+      settings.max_iterations = skew > 1e3 ? 12 : 100;
       MovingChain              L(0, skew);
       lac::AddedOperatorSolver solver(
         constraints, owned, relevant, comm, package, make_sparsity, timer);
@@ -92,6 +101,7 @@ main(int argc, char **argv)
               stats.symmetrised == stats.factorisations ? "all" :
                                                           "some")
           << "; " << stats.factorisations << " factorisations, " << stats.solves << " solves, "
-          << stats.iterations << " GMRES iterations\n";
+          << stats.iterations << " GMRES iterations, " << stats.unsymmetric_retries
+          << " solves repeated with the true J + L\n";
     }
 }

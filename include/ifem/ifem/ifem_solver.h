@@ -244,9 +244,9 @@ namespace ifem
      * Refines a fixed fluid mesh (no mesh adaptation) once per indicator, in turn, where the
      * indicator is positive at a cell's centre, as `Fluid grid/Local refinement` does when
      * the grid is made; the fluid's state is carried over (interpolated into the finer
-     * space, which contains the coarser one: exact) and the coupling attached to the new
-     * mesh. For a finer run started from a coarser one's developed state. Collective;
-     * returns the number of passes that refined cells.
+     * space, which contains the coarser one where the cells are straight-sided: exact
+     * there) and the coupling attached to the new mesh. For a finer run started from a coarser
+     * one's developed state. Collective; returns the number of passes that refined cells.
      */
     unsigned int
     refine_fluid_where(const std::vector<std::shared_ptr<const Function<dim>>> &indicators);

@@ -41,8 +41,8 @@ namespace ifem
 
       /**
        * Sets the locally owned entries of @p vector from what store() gave for the cells of
-       * cell_ids() (@p cells), on a mesh with
-       * the same active cells (InputError naming the checkpoint otherwise).
+       * cell_ids() (@p cells), on a mesh with the same active cells (InputError naming the
+       * checkpoint otherwise).
        */
       static void
       load(const DoFHandler<dim>         &dof_handler,

@@ -58,7 +58,11 @@ namespace ifem
         std::size_t nonzeros      = 0;
         std::size_t added_entries = 0;
         /** Factorisations of J + L with C's symmetric part (J symmetric, C not). */
-        unsigned int symmetrised             = 0;
+        unsigned int symmetrised = 0;
+        /** Solves in which GMRES did not converge with a fresh factorisation of C's
+         * symmetric part, repeated with the true (unsymmetric) J + L factorised; from the
+         * first of them on, every factorisation is of the true J + L. */
+        unsigned int unsymmetric_retries     = 0;
         unsigned int capacitance_solves      = 0; ///< exact solves with J's factorisation
         unsigned int capacitance_columns     = 0; ///< columns of J^{-1} they computed
         unsigned int capacitance_band_solves = 0; ///< of them, in the fluid band's space
@@ -151,7 +155,8 @@ namespace ifem
       /** dst += condensed L src (the constraints are applied to src first). */
       void
       apply_operator(VectorType &dst, const VectorType &src) const;
-      /** Assembles J + L and factorises it. */
+      /** Assembles J + L and factorises it (with C's symmetric part if J is symmetric, C
+       * is not, MUMPS is called directly and no symmetrised factorisation has failed). */
       void
       factorise(const TrilinosWrappers::SparseMatrix &J);
       /** The capacitance path: exactly, with J's factorisation (J stays the same). */
@@ -190,6 +195,9 @@ namespace ifem
       unsigned int iterations_after_factorisation = 0;     ///< of the first solve after it
       double       iteration_time_estimate        = 0;     ///< of one GMRES iteration
       bool         last_stale_solve_failed        = false; ///< the next one factorises first
+      bool         factorised_symmetrised         = false; ///< the last factorisation took C's
+                                                           ///< symmetric part
+      bool symmetrised_failed = false;                     ///< once: factorise J + L as it is
       /** Owned work vectors. */
       mutable std::array<VectorType, 4> work;
     };
