@@ -73,6 +73,17 @@ namespace ifem
                        "changes with the refinement; give the time step (IFEM/Time step "
                        "choice = given, Time/Time step, with Checkpoint/Allow another time "
                        "step if it is not the checkpoint's)");
+      IFEM_CHECK_INPUT(scene.refine_solid_on_resume <= solid_grid.initial_refinements,
+                       "Checkpoint/Refine solid on resume = " +
+                         std::to_string(scene.refine_solid_on_resume) +
+                         ": more than Solid grid/Initial global refinements = " +
+                         std::to_string(solid_grid.initial_refinements) +
+                         " (the checkpoint's solid has that many fewer refinements than "
+                         "this scene's)");
+      IFEM_CHECK_INPUT(scene.refine_solid_on_resume == 0 || solid_grid.local_refinement.empty(),
+                       "Checkpoint/Refine solid on resume: not with Solid grid/Local "
+                       "refinement (a coarser grid refined globally would not be this "
+                       "scene's solid)");
       if (mesh_adaptation.enabled())
         {
           IFEM_CHECK_INPUT(fluid_grid.local_refinement.empty(),
@@ -84,6 +95,46 @@ namespace ifem
                            "grid; use Coupling/Kernel = rkpm or fe on an adapted mesh");
         }
     }
+
+
+
+    namespace
+    {
+      /**
+       * The solid's area or volume, mass-weighted centroid, momentum and the sum of the
+       * nodal force @p force, as a line: the quantities a transfer onto a finer solid keeps.
+       */
+      template <int dim>
+      std::string
+      describe_solid_state(const solid::LagrangianSolid<dim> &solid,
+                           const Vector<double>              &force)
+      {
+        const Vector<double> mass = solid.lumped_mass();
+        Tensor<1, dim>       centroid, momentum, force_sum, mass_sum;
+        for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              const auto d = solid.node_dofs(n)[c];
+              mass_sum[c] += mass[d];
+              centroid[c] += mass[d] * (solid.reference_node(n)[c] + solid.displacement[d]);
+              momentum[c] += mass[d] * solid.velocity[d];
+              force_sum[c] += force[d];
+            }
+        std::ostringstream line;
+        line << std::setprecision(10) << (dim == 2 ? "area " : "volume ")
+             << solid.current_volume() << ", centroid (";
+        for (unsigned int c = 0; c < dim; ++c)
+          line << (c ? ", " : "") << centroid[c] / mass_sum[c];
+        line << "), momentum (";
+        for (unsigned int c = 0; c < dim; ++c)
+          line << (c ? ", " : "") << momentum[c];
+        line << "), force sum (";
+        for (unsigned int c = 0; c < dim; ++c)
+          line << (c ? ", " : "") << force_sum[c];
+        line << ")";
+        return line.str();
+      }
+    } // namespace
 
 
 
@@ -444,14 +495,20 @@ namespace ifem
       if (model.refinement)
         adaptation.add(fluid, 0);
       const unsigned int first_step =
-        scene.resume ? resume(solver, fluid, output, signature, adaptation) + 1 : 1;
-      if (!scene.refine_on_resume.empty())
+        scene.resume ? resume(solver, *model.solid, fluid, output, signature, adaptation) + 1 :
+                       1;
+      if (!scene.refine_on_resume.empty() || scene.refine_solid_on_resume > 0)
         {
           // this run's checkpoints: those of a scene with the refined grid
           signature[1] = fluid.n_dofs();
-          // the start-up report and guard again, for the finer fluid grid and the resumed
+          // the start-up report and guard again, for the finer grids and the resumed
           // solid, at the run's time step
-          pcout << "On the refined fluid grid, at the resumed state:\n";
+          pcout << "On the refined "
+                << (scene.refine_on_resume.empty() ?
+                      "solid" :
+                      (scene.refine_solid_on_resume > 0 ? "fluid and solid grids" :
+                                                          "fluid grid"))
+                << ", at the resumed state:\n";
           choose_time_step(model, timer);
         }
       // the steps to the end from where the run starts (a resumed run may take another
@@ -636,14 +693,20 @@ namespace ifem
 
     template <int dim>
     unsigned int
-    IFEMScene<dim>::resume(IFEMSolver<dim>                &solver,
-                           const fluid::NavierStokes<dim> &fluid,
-                           SceneOutput<dim>               &output,
-                           const std::vector<double>      &signature,
-                           AdaptationRecord               &adaptation)
+    IFEMScene<dim>::resume(IFEMSolver<dim>                   &solver,
+                           const solid::LagrangianSolid<dim> &solid,
+                           const fluid::NavierStokes<dim>    &fluid,
+                           SceneOutput<dim>                  &output,
+                           const std::vector<double>         &signature,
+                           AdaptationRecord                  &adaptation)
     {
-      unsigned int             step    = 0;
-      const io::CheckpointData resumed = output.read_checkpoint(
+      unsigned int              step = 0;
+      std::vector<unsigned int> free_entries;
+      if (scene.another_time_step)
+        free_entries.push_back(3);
+      if (scene.refine_solid_on_resume > 0)
+        free_entries.push_back(2); // checked against the coarser solid below
+      io::CheckpointData resumed = output.read_checkpoint(
         signature,
         [](const std::vector<double> &v) {
           std::ostringstream d;
@@ -652,8 +715,33 @@ namespace ifem
           return d.str();
         },
         step,
-        scene.another_time_step ? std::vector<unsigned int>{3} : std::vector<unsigned int>{});
+        free_entries);
+      std::unique_ptr<solid::LagrangianSolid<dim>> coarse_solid;
+      if (scene.refine_solid_on_resume > 0)
+        {
+          // the checkpoint's solid: this scene's with fewer global refinements
+          GridDescription coarse_grid = solid_grid;
+          coarse_grid.initial_refinements -= scene.refine_solid_on_resume;
+          coarse_solid = std::make_unique<solid::LagrangianSolid<dim>>(coarse_grid,
+                                                                       material_parameters,
+                                                                       solid_parameters.degree,
+                                                                       mpi_communicator);
+          coarse_solid->displacement = io::from_std(resumed.array("ifem/displacement"));
+          coarse_solid->velocity     = io::from_std(resumed.array("ifem/velocity"));
+          const std::string before =
+            describe_solid_state(*coarse_solid, io::from_std(resumed.array("ifem/force")));
+          solver.refine_checkpoint_solid(resumed, *coarse_solid);
+          pcout << "  solid refined on resume (Checkpoint/Refine solid on resume = "
+                << scene.refine_solid_on_resume
+                << "): " << coarse_solid->get_triangulation().n_active_cells() << " -> "
+                << solid.get_triangulation().n_active_cells() << " cells, "
+                << coarse_solid->n_nodes() << " -> " << solid.n_nodes() << " nodes\n"
+                << "    checkpoint's solid: " << before << "\n";
+        }
       solver.load(resumed);
+      if (coarse_solid)
+        pcout << "    refined solid:      "
+              << describe_solid_state(solid, io::from_std(resumed.array("ifem/force"))) << "\n";
       if (const auto counts = resumed.arrays.find("scene/adaptation");
           counts != resumed.arrays.end())
         adaptation.from_array(counts->second);

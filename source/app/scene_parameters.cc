@@ -172,6 +172,19 @@ namespace ifem
           "expressions appended to Fluid grid/Local refinement and this left empty. "
           "Empty: none.",
           Patterns::Anything());
+        prm.add_parameter(
+          "Refine solid on resume",
+          refine_solid_on_resume,
+          "IFEM scenes with Resume: the checkpoint was written with this many fewer global "
+          "refinements of the solid (Solid grid/Initial global refinements minus this); "
+          "its solid state is interpolated onto this scene's finer solid: the "
+          "displacement and the velocities exactly where the solid's cells are "
+          "straight-sided (the finer space contains the coarser one), the nodal force as "
+          "a density per lumped mass (its sum kept). For a convergence study in the solid's "
+          "level from a developed state; the checkpoints of the refined run resume with "
+          "this 0. Not with Solid grid/Local refinement. 0: the checkpoint's solid is this "
+          "scene's.",
+          Patterns::Integer(0, 8));
       }
       prm.leave_subsection();
 
@@ -245,6 +258,8 @@ namespace ifem
                        "Checkpoint/Allow another time step: needs Checkpoint/Resume = true");
       IFEM_CHECK_INPUT(refine_on_resume.empty() || resume,
                        "Checkpoint/Refine fluid on resume: needs Checkpoint/Resume = true");
+      IFEM_CHECK_INPUT(refine_solid_on_resume == 0 || resume,
+                       "Checkpoint/Refine solid on resume: needs Checkpoint/Resume = true");
       IFEM_CHECK_INPUT(
         refine_mesh || halve_time_step || convergence_cycles == 1,
         "Verification: a convergence study must refine the mesh or the time step");

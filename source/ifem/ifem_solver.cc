@@ -791,6 +791,57 @@ namespace ifem
 
 
 
+  template <int dim>
+  void
+  IFEMSolver<dim>::refine_checkpoint_solid(io::CheckpointData                &data,
+                                           const solid::LagrangianSolid<dim> &coarse) const
+  {
+    const auto &from = coarse.get_dof_handler();
+    const auto &to   = solid.get_dof_handler();
+    {
+      std::ostringstream message;
+      message << "Checkpoint/Refine solid on resume: the checkpoint's solid has "
+              << data.array("ifem/displacement").size() << " DoFs, the solid this many "
+              << "global refinements coarser than Solid grid says has " << from.n_dofs()
+              << " (set the refinements the checkpoint's run was made with)";
+      IFEM_CHECK_INPUT(data.array("ifem/displacement").size() == from.n_dofs(), message.str());
+    }
+    const auto &fine_triangulation = to.get_triangulation();
+    // every coarse cell is a (non-active) cell of the finer mesh with the same id, whose
+    // values set_dof_values_by_interpolation() hands down to its children
+    const auto prolongate = [&](const Vector<double> &u) {
+      Vector<double> v(to.n_dofs());
+      Vector<double> local(from.get_fe().n_dofs_per_cell());
+      for (const auto &cell : from.active_cell_iterators()) // all: the solid is replicated
+        {
+          cell->get_dof_values(u, local);
+          const auto same = fine_triangulation.create_cell_iterator(cell->id());
+          const typename DoFHandler<dim>::cell_iterator fine(&fine_triangulation,
+                                                             same->level(),
+                                                             same->index(),
+                                                             &to);
+          fine->set_dof_values_by_interpolation(local, v);
+        }
+      return v;
+    };
+    for (const std::string name :
+         {"displacement", "velocity", "old velocity", "tangent displacement"})
+      if (data.arrays.count("ifem/" + name) > 0)
+        data.arrays["ifem/" + name] =
+          io::to_std(prolongate(io::from_std(data.array("ifem/" + name))));
+
+    const Vector<double> coarse_mass = coarse.lumped_mass();
+    Vector<double>       density     = io::from_std(data.array("ifem/force"));
+    for (unsigned int i = 0; i < density.size(); ++i)
+      density[i] /= coarse_mass[i];
+    Vector<double> force = prolongate(density);
+    for (unsigned int i = 0; i < force.size(); ++i)
+      force[i] *= mass[i];
+    data.arrays["ifem/force"] = io::to_std(force);
+  }
+
+
+
   template class IFEMSolver<2>;
   template class IFEMSolver<3>;
 } // namespace ifem

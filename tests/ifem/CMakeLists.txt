@@ -21,6 +21,12 @@ ifem_add_prm_test(NAME restart_refined SETUP restart_refined_first_half NPROC 2 
 ifem_add_prm_test(NAME restart_refined_resume
   SETUP restart_refined_first_half,restart_refined_half ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME restart_refined_unstable SETUP restart_first_half EXIT 1)
+ifem_add_prm_test(NAME restart_refined_solid SETUP restart_coarse_solid_first_half
+  ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_refined_solid SETUP restart_coarse_solid_first_half NPROC 2
+  ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME restart_refined_solid_wrong_level SETUP restart_coarse_solid_first_half
+  EXIT 1)
 ifem_add_prm_test(NAME falling_disk_xdmf ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME falling_disk_xdmf NPROC 2 ABS 1e-10 REL 1e-6)
 # (J of the inverted cell to 3 digits: it is the value of an exponentially growing

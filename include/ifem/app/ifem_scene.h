@@ -112,14 +112,16 @@ namespace ifem
        * Continues from the checkpoint (Checkpoint/Resume): the solver's state (with the
        * adapted mesh), the output series and the adaptation's counts, then the fluid grid
        * refined as Checkpoint/Refine fluid on resume says; returns the step it was written
-       * after.
+       * after. With Checkpoint/Refine solid on resume the checkpoint's solid state is first
+       * moved onto this scene's finer solid (IFEMSolver::refine_checkpoint_solid()).
        */
       unsigned int
-      resume(IFEMSolver<dim>                &solver,
-             const fluid::NavierStokes<dim> &fluid,
-             SceneOutput<dim>               &output,
-             const std::vector<double>      &signature,
-             AdaptationRecord               &adaptation);
+      resume(IFEMSolver<dim>                   &solver,
+             const solid::LagrangianSolid<dim> &solid,
+             const fluid::NavierStokes<dim>    &fluid,
+             SceneOutput<dim>                  &output,
+             const std::vector<double>         &signature,
+             AdaptationRecord                  &adaptation);
 
       /** The line of a run stopped (RunAborted) after @p time: where its last good state is. */
       void

@@ -50,6 +50,8 @@ namespace ifem
       bool another_time_step = false;
       /** Expressions separated by '|': the fixed fluid mesh refined after a resume. */
       std::string refine_on_resume;
+      /** Checkpoint/Refine solid on resume: global solid refinements the checkpoint lacks. */
+      unsigned int refine_solid_on_resume = 0;
 
       double agreement_timeout = 60; ///< seconds a failed rank waits for the others
       StepAgreement::FaultInjection fault_injection; ///< for tests of the failure path

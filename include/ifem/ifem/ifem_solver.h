@@ -239,6 +239,18 @@ namespace ifem
      */
     void
     load(const io::CheckpointData &data);
+    /**
+     * Converts the solid's vectors in @p data, a checkpoint of a scene whose solid was
+     * @p coarse, to this solver's solid, which must be @p coarse refined globally
+     * (Checkpoint/Refine solid on resume; call before load()). Displacements and velocities
+     * are interpolated: exact where the cells are straight-sided, as the finer space holds
+     * the coarser. The nodal force, an integral against the shape functions, is converted
+     * as a density per lumped mass, which keeps its sum (both lumped masses integrate the
+     * shape functions exactly).
+     */
+    void
+    refine_checkpoint_solid(io::CheckpointData                &data,
+                            const solid::LagrangianSolid<dim> &coarse) const;
 
     /**
      * Refines a fixed fluid mesh (no mesh adaptation) once per indicator, in turn, where the
