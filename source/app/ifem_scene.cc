@@ -58,12 +58,6 @@ namespace ifem
                          ifem_parameters.tether_frequency > 0,
                        "IFEM/Tether frequency: must be positive, since Solid/Fixed boundary "
                        "ids names nodes to hold");
-      IFEM_CHECK_INPUT(coupling_parameters.points ==
-                           coupling::CouplingParameters::Points::nodes ||
-                         ifem_parameters.scheme == IFEMParameters::Scheme::explicit_force,
-                       "Coupling/Points: quadrature coupling points need IFEM/Coupling scheme "
-                       "= explicit in this version (the semi-implicit operator is built on the "
-                       "solid's nodes); use Points = nodes");
       IFEM_CHECK_INPUT(scene.refine_on_resume.empty() || !mesh_adaptation.enabled(),
                        "Checkpoint/Refine fluid on resume: only for a fixed fluid grid (the "
                        "mesh adaptation's criterion decides the adapted mesh's cells); use "

@@ -101,6 +101,17 @@ namespace ifem
                         "(and, right after a renewal, before the run stops).",
                         Patterns::Integer(1));
       prm.add_parameter(
+        "Point mass inverse terms",
+        point_mass_inverse_terms,
+        "With Coupling/Points = quadrature and the semi-implicit coupling (its gmres "
+        "path): the added operator Phi^T R^T C R Phi, R = M^-1 N^T W the points' L2 "
+        "projection onto the nodes, is applied exactly, but its factored form has the dense "
+        "M^-1. The preconditioner's factorisation takes instead the first terms of M^-1 = "
+        "sum_i (I - M_L^-1 M)^i M_L^-1 (M_L the lumped M): this many after the first; 0: "
+        "M_L^-1 alone. More terms: fewer GMRES iterations, more entries in the "
+        "factorisation (doc/ifem.md has the counts measured on the leaflet).",
+        Patterns::Integer(0, 20));
+      prm.add_parameter(
         "Tangent update tolerance",
         tangent_update_tolerance,
         "The semi-implicit coupling's tangent stiffness K (in Phi^T (... + dt K) Phi) is "

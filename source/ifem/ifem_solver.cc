@@ -34,11 +34,17 @@ namespace ifem
     owned_solution.reinit(fluid.locally_owned_dofs_set(), comm);
     if (parameters.scheme == IFEMParameters::Scheme::semi_implicit)
       {
-        IFEM_CHECK_INPUT(!coupling.get_point_map(),
-                         "Coupling/Points: quadrature coupling points need IFEM/Coupling "
-                         "scheme = explicit in this version (the semi-implicit operator is "
-                         "built on the solid's nodes); use Points = nodes");
-        immersed_operator = std::make_unique<ImmersedSolidOperator<dim>>(coupling, solid);
+        IFEM_CHECK_INPUT(!coupling.get_point_map() ||
+                           parameters.semi_implicit_solve.path == lac::SemiImplicitPath::gmres,
+                         "IFEM/Semi-implicit solver: with Coupling/Points = quadrature only "
+                         "gmres (the added operator's factored form has the inverse of the "
+                         "points' mass matrix, dense, which the capacitance path would need; "
+                         "GMRES applies the operator exactly and preconditions with a "
+                         "sparse approximation of it)");
+        immersed_operator =
+          std::make_unique<ImmersedSolidOperator<dim>>(coupling,
+                                                       solid,
+                                                       parameters.point_mass_inverse_terms);
       }
   }
 
@@ -323,14 +329,30 @@ namespace ifem
     const double       excess = 1. - physics.fluid_density / solid.density();
     Vector<double>     diagonal(solid.n_dofs());
     remainder.reinit(solid.n_dofs());
+    // with the Gauss points' own inertia (IFEM/Inertia mass), their consistent mass matrix
+    // M in place of the lumped m: (1 - rho/rho_s) rho_s M / dt in C
+    const auto    *point_map = consistent_inertia_map();
+    Vector<double> inertia; // rho_s M (v^n / dt + g), per point vector
+    if (point_map)
+      {
+        Vector<double> v_plus_g(dim * solid.n_nodes());
+        for (unsigned int n = 0; n < solid.n_nodes(); ++n)
+          for (unsigned int c = 0; c < dim; ++c)
+            v_plus_g[dim * n + c] = solid.velocity[solid.node_dofs(n)[c]] / dt +
+                                    (physics.gravity.empty() ? 0. : physics.gravity[c]);
+        point_map->mass_vmult(v_plus_g, inertia);
+        inertia *= solid.density();
+      }
     for (unsigned int n = 0; n < solid.n_nodes(); ++n)
       for (unsigned int c = 0; c < dim; ++c)
         {
           const auto   d = solid.node_dofs(n)[c];
           const double g = physics.gravity.empty() ? 0. : physics.gravity[c];
           // -(1 - rho/rho_s) m ((v^{n+1} - v^n) / dt - g) - f_int(u^n) - dt K v^{n+1}
-          diagonal[d]  = excess * mass[d] / dt;
-          remainder[d] = excess * mass[d] * (solid.velocity[d] / dt + g) - internal_force[d];
+          diagonal[d]  = point_map ? 0. : excess * mass[d] / dt;
+          remainder[d] = (point_map ? excess * inertia[dim * n + c] :
+                                      excess * mass[d] * (solid.velocity[d] / dt + g)) -
+                         internal_force[d];
         }
     // tethers: -k (u^n + dt v^{n+1}) - c v^{n+1}
     const double omega = parameters.tether_frequency;
@@ -350,7 +372,10 @@ namespace ifem
                                              viscous);
         remainder += viscous;
       }
-    immersed_operator->set(stiffness, dt, diagonal);
+    immersed_operator->set(stiffness,
+                           dt,
+                           diagonal,
+                           point_map ? excess * solid.density() / dt : 0.);
     immersed_operator->dofs_to_points(remainder, force_at_points);
     if (!std::isfinite(force_at_points.l2_norm()))
       {

@@ -6,14 +6,17 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <array>
+#include <unordered_map>
 
 namespace ifem
 {
   template <int dim>
   ImmersedSolidOperator<dim>::ImmersedSolidOperator(
     const coupling::CouplingOperator<dim> &coupling,
-    const solid::LagrangianSolid<dim>     &solid)
+    const solid::LagrangianSolid<dim>     &solid,
+    const unsigned int                     mass_inverse_terms)
     : coupling(coupling)
+    , mass_inverse_terms(mass_inverse_terms)
     , point_to_dof(dim * solid.n_nodes())
     , dof_to_point(solid.n_dofs())
   {
@@ -31,7 +34,8 @@ namespace ifem
   void
   ImmersedSolidOperator<dim>::set(const SparseMatrix<double> &K,
                                   const double                dt,
-                                  const Vector<double>       &diagonal)
+                                  const Vector<double>       &diagonal,
+                                  const double                mass_factor)
   {
     if (point_sparsity.n_rows() != dof_to_point.size())
       {
@@ -48,6 +52,18 @@ namespace ifem
         C.add(dof_to_point[i], dof_to_point[it->column()], dt * it->value());
     for (unsigned int i = 0; i < diagonal.size(); ++i)
       C.add(dof_to_point[i], dof_to_point[i], diagonal[i]);
+    if (mass_factor != 0)
+      {
+        // the Gauss points' own mass matrix, in each component (its pattern is within K's:
+        // both couple the nodes of a cell)
+        const auto *point_map = coupling.get_point_map();
+        Assert(point_map, ExcMessage("a mass matrix of the points needs Gauss points"));
+        const SparseMatrix<double> &M = point_map->mass_matrix();
+        for (unsigned int a = 0; a < M.m(); ++a)
+          for (auto it = M.begin(a); it != M.end(a); ++it)
+            for (unsigned int c = 0; c < dim; ++c)
+              C.add(dim * a + c, dim * it->column() + c, mass_factor * it->value());
+      }
   }
 
 
@@ -137,7 +153,8 @@ namespace ifem
       }
 
     // where each point's row is: (rank, first node entry, number of nodes)
-    const unsigned int                      n_points = point_to_dof.size() / dim;
+    const auto        *point_map = coupling.get_point_map();
+    const unsigned int n_points = point_map ? point_map->n_points() : point_to_dof.size() / dim;
     std::vector<std::array<std::size_t, 3>> where(n_points, {{0, 0, 0}});
     std::vector<char>                       found(n_points, 0);
     for (unsigned int rank = 0; rank < all_points.size(); ++rank)
@@ -151,20 +168,76 @@ namespace ifem
           found[I] = 1;
           first += n;
         }
-    P.clear();
     for (unsigned int I = 0; I < n_points; ++I)
+      AssertThrow(found[I],
+                  ExcMessage("ImmersedSolidOperator: coupling point " + std::to_string(I) +
+                             " has no row of Phi on any rank"));
+    P.clear();
+    if (!point_map)
       {
-        AssertThrow(found[I],
-                    ExcMessage("ImmersedSolidOperator: solid point " + std::to_string(I) +
-                               " has no row of Phi on any rank"));
-        const auto [rank, first, n] = where[I];
-        for (unsigned int c = 0; c < dim; ++c)
+        for (unsigned int I = 0; I < n_points; ++I)
           {
-            for (std::size_t j = first; j < first + n; ++j)
-              P.add(all_dofs[rank][dim * j + c], all_weights[rank][j]);
-            P.end_row();
+            const auto [rank, first, n] = where[I];
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                for (std::size_t j = first; j < first + n; ++j)
+                  P.add(all_dofs[rank][dim * j + c], all_weights[rank][j]);
+                P.end_row();
+              }
           }
+        return;
       }
+
+    // Gauss points: node a's row of M_L^-1 N^T W Phi, sum_p (w_p N_pa / m_a) Phi_p with
+    // m_a = sum_p w_p N_pa (the lumped mass of the points' M); rows by fluid node (its
+    // component-0 DoF), the same weights in every component
+    const unsigned int                                        n_nodes = point_map->n_nodes();
+    std::vector<std::vector<std::pair<unsigned int, double>>> points_of_node(n_nodes);
+    std::vector<double>                                       lumped(n_nodes, 0.);
+    const auto                                               &w = point_map->get_weights();
+    for (unsigned int p = 0; p < n_points; ++p)
+      for (auto it = point_map->row(p).first; it != point_map->row(p).second; ++it)
+        {
+          points_of_node[it->first].emplace_back(p, w[p] * it->second);
+          lumped[it->first] += w[p] * it->second;
+        }
+    using Row = std::unordered_map<types::global_dof_index, double>;
+    std::unordered_map<types::global_dof_index, const types::global_dof_index *> dofs_of;
+    std::vector<Row>                                                             base(n_nodes);
+    for (unsigned int a = 0; a < n_nodes; ++a)
+      for (const auto &[p, wN] : points_of_node[a])
+        {
+          const auto [rank, first, n] = where[p];
+          for (std::size_t j = first; j < first + n; ++j)
+            {
+              const types::global_dof_index *dofs_j = &all_dofs[rank][dim * j];
+              dofs_of.emplace(dofs_j[0], dofs_j);
+              base[a][dofs_j[0]] += wN / lumped[a] * all_weights[rank][j];
+            }
+        }
+    // terms of M^-1 = sum_i E^i M_L^-1, E = I - M_L^-1 M: P_{k+1} = P_0 + E P_k
+    std::vector<Row>            rows = base;
+    const SparseMatrix<double> &M    = point_map->mass_matrix();
+    for (unsigned int k = 0; k < mass_inverse_terms; ++k)
+      {
+        std::vector<Row> next = base;
+        for (unsigned int a = 0; a < n_nodes; ++a)
+          {
+            for (const auto &[J, v] : rows[a])
+              next[a][J] += v;
+            for (auto it = M.begin(a); it != M.end(a); ++it)
+              for (const auto &[J, v] : rows[it->column()])
+                next[a][J] -= it->value() / lumped[a] * v;
+          }
+        rows.swap(next);
+      }
+    for (unsigned int a = 0; a < n_nodes; ++a)
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          for (const auto &[J, v] : rows[a])
+            P.add(dofs_of.at(J)[c], v);
+          P.end_row();
+        }
   }
 
 

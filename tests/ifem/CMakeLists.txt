@@ -42,6 +42,9 @@ ifem_add_prm_test(NAME ifem_neutral_rest_semi_implicit ABS 1e-12 DEBUG)
 ifem_add_prm_test(NAME falling_disk_semi_implicit_short ABS 1e-10 REL 1e-6 DEBUG)
 ifem_add_prm_test(NAME leaflet_semi_implicit_short ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_gmres_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_quadrature_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_quadrature_lumped_short ABS 1e-10 REL 1e-6)
+ifem_add_prm_test(NAME leaflet_semi_implicit_quadrature_short NPROC 2 ABS 1e-10 REL 1e-6)
 ifem_add_prm_test(NAME leaflet_semi_implicit_points_short ABS 1e-10 REL 1e-6)
 # the path chosen by measured cost, both paths taken (the same numbers as the two above)
 ifem_add_prm_test(NAME leaflet_semi_implicit_by_cost_short ABS 1e-10 REL 1e-6)
@@ -87,6 +90,15 @@ ifem_add_script_test(NAME scheme_convergence LABEL coupled
   COMMAND ${_py} ${IFEM_BENCH}/scheme_convergence.py --ifem ${_ifem} --steps 4e-4,2e-4,1e-4
     --set "Fluid grid/Arguments=20, 50 : 0, 0 : 2, 5 : true"
     --set "Solid grid/Initial global refinements=2" --expect-order 1 --tolerance 0.15
+  EXPECT "expected 1.0 \\+- 0.15: yes")
+# The same with the solid coupled at its Gauss points (Coupling/Points = quadrature, the
+# semi-implicit coupling by GMRES on its exact operator): the gap (4.48e-2, 2.28e-2,
+# 1.16e-2) halves with dt, observed order 0.98, asserted 1 +- 0.15.
+ifem_add_script_test(NAME scheme_convergence_quadrature LABEL coupled
+  COMMAND ${_py} ${IFEM_BENCH}/scheme_convergence.py --ifem ${_ifem} --steps 4e-4,2e-4,1e-4
+    --set "Fluid grid/Arguments=20, 50 : 0, 0 : 2, 5 : true"
+    --set "Solid grid/Initial global refinements=2" --set "Coupling/Points=quadrature"
+    --set "IFEM/Semi-implicit solver=gmres" --expect-order 1 --tolerance 0.15
   EXPECT "expected 1.0 \\+- 0.15: yes")
 # A free, neutrally buoyant disk at the centre of a plane Couette flow translates with the
 # fluid (its centre at rest, to round-off) and rotates at half the shear rate (creeping-flow

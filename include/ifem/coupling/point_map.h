@@ -65,6 +65,21 @@ namespace ifem
         return weights;
       }
 
+      /** Point @p p's (node a, N_pa), as a range of pointers [first, second). */
+      std::pair<const std::pair<unsigned int, double> *,
+                const std::pair<unsigned int, double> *>
+      row(const unsigned int p) const
+      {
+        return {entries.data() + row_offsets[p], entries.data() + row_offsets[p + 1]};
+      }
+
+      /** The points' mass matrix M = N^T W N (unit density, one component: n_nodes square). */
+      const SparseMatrix<double> &
+      mass_matrix() const
+      {
+        return mass;
+      }
+
       /** x_p = sum_a N_pa x_a. */
       std::vector<Point<dim>>
       positions(const std::vector<Point<dim>> &nodes) const;

@@ -37,6 +37,11 @@ namespace ifem
     Scheme scheme = Scheme::explicit_force;
     /** How the fluid solves its system with the semi-implicit coupling's operator. */
     lac::AddedOperatorSolve semi_implicit_solve;
+    /**
+     * Gauss points, semi-implicit: the terms of the series for the points' M^-1 beyond
+     * M_L^-1 in the preconditioner's form of the added operator (ImmersedSolidOperator).
+     */
+    unsigned int point_mass_inverse_terms = 3;
     /** Which mass matrix carries the excess inertia (Inertia mass). */
     InertiaMass inertia_mass = InertiaMass::automatic;
     /** Subtract the artificial fluid's viscous stress inside the solid (Eq. 23a). */
