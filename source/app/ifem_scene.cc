@@ -159,8 +159,8 @@ namespace ifem
       typename IFEMSolver<dim>::Physics                physics;
       std::unique_ptr<coupling::CouplingOperator<dim>> coupling;
       std::unique_ptr<SolidFollowingRefinement<dim>>   refinement; ///< Mesh adaptation
-      QuadratureCouplingPoints<dim>    coupling_points;   ///< Coupling/Points = quadrature
-      double                           point_spacing = 0; ///< the fluid spacing they are for
+      QuadratureCouplingPoints<dim>    coupling_points; ///< Coupling/Points = quadrature
+      std::pair<double, double>        point_spacing;   ///< the fluid spacings they are for
       std::unique_ptr<IFEMSolver<dim>> solver;
     };
 
@@ -246,20 +246,28 @@ namespace ifem
 
       if (coupling_parameters.points == coupling::CouplingParameters::Points::quadrature)
         {
-          // the fluid's node spacing where the solid will be: the finest level's
-          double h = node_spacing_range<dim>(model.triangulation,
-                                             fluid_parameters.velocity_degree,
-                                             mpi_communicator)
-                       .first;
+          // the fluid's node spacing where the solid will be: at each solid cell's centre,
+          // or with the mesh adaptation the finest level's (which will be there)
+          std::vector<double> h;
           if (model.refinement)
-            for (unsigned int d = 0; d < dim; ++d)
-              h = std::min(h,
-                           model.refinement->finest_extent()[d] /
-                             fluid_parameters.velocity_degree);
+            {
+              double finest = std::numeric_limits<double>::max();
+              for (unsigned int d = 0; d < dim; ++d)
+                finest = std::min(finest,
+                                  model.refinement->finest_extent()[d] /
+                                    fluid_parameters.velocity_degree);
+              h.assign(solid.get_triangulation().n_active_cells(), finest);
+            }
+          else
+            h = fluid_spacing_at_solid_cells<dim>(model.triangulation,
+                                                  solid.get_triangulation(),
+                                                  fluid_parameters.velocity_degree,
+                                                  mpi_communicator);
           TimerOutput::Scope scope(timer, "ifem: set-up");
           model.coupling_points =
             make_quadrature_coupling_points(solid, h, coupling_parameters.point_density);
-          model.point_spacing = h;
+          model.point_spacing = {*std::min_element(h.begin(), h.end()),
+                                 *std::max_element(h.begin(), h.end())};
           model.coupling->set_point_map(model.coupling_points.map);
         }
 
@@ -367,18 +375,25 @@ namespace ifem
       report.points_near_boundary = points_reaching_boundary(coupling, marks);
       pcout << describe_coupling<dim>(report, coupling, physics, ifem_parameters);
       if (const auto &points = model.coupling_points; points.map)
-        pcout << "  coupling points: " << points.map->n_points()
-              << " Gauss points of the solid's " << solid.get_triangulation().n_active_cells()
-              << " cells, " << points.min_per_direction << " ... " << points.max_per_direction
-              << " per direction (Coupling/Point density " << coupling_parameters.point_density
-              << " per fluid node spacing " << std::setprecision(4) << model.point_spacing
-              << std::defaultfloat
-              << "); their forces the L2 projection of the nodal force, the nodes' velocity "
-                 "the L2 projection of theirs; the excess inertia "
-              << (solver.consistent_inertia_map() ?
-                    "the points' own, (rho_s - rho) w_p a_p (IFEM/Inertia mass = consistent)" :
-                    "the nodes' lumped masses' (IFEM/Inertia mass = lumped)")
-              << "\n";
+        {
+          pcout << "  coupling points: " << points.map->n_points()
+                << " Gauss points of the solid's " << solid.get_triangulation().n_active_cells()
+                << " cells, " << points.min_per_direction << " ... " << points.max_per_direction
+                << " per direction (Coupling/Point density "
+                << coupling_parameters.point_density
+                << " per fluid node spacing at the solid's cells, " << std::setprecision(4)
+                << model.point_spacing.first;
+          if (model.point_spacing.second > (1 + 1e-9) * model.point_spacing.first)
+            pcout << " ... " << model.point_spacing.second;
+          pcout
+            << std::defaultfloat
+            << "); their forces the L2 projection of the nodal force, the nodes' velocity "
+               "the L2 projection of theirs; the excess inertia "
+            << (solver.consistent_inertia_map() ?
+                  "the points' own, (rho_s - rho) w_p a_p (IFEM/Inertia mass = consistent)" :
+                  "the nodes' lumped masses' (IFEM/Inertia mass = lumped)")
+            << "\n";
+        }
       if (explicit_coupling && !ifem_parameters.allow_unstable_time_step)
         check_explicit_time_step(bound, dt);
       return dt;

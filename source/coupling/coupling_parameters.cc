@@ -64,9 +64,11 @@ namespace ifem
         prm.add_parameter("Point density",
                           point_density,
                           "Points = quadrature: Gauss points per fluid velocity-node spacing "
-                          "(where the solid is: the finest level with Mesh adaptation) along "
-                          "a solid cell's largest extent, per direction; at least degree + 1 "
-                          "per direction in every cell.",
+                          "where the solid is (on a fixed grid, that of the finest fluid cell "
+                          "whose bounding box holds each solid cell's centre; with Mesh "
+                          "adaptation, the finest level's) along a solid cell's largest "
+                          "extent, per direction; at least degree + 1 per direction in every "
+                          "cell.",
                           Patterns::Double(0.1, 20));
       }
       prm.leave_subsection();

@@ -17,7 +17,23 @@ namespace ifem
                                   const double                       fluid_spacing,
                                   const double                       density)
   {
-    AssertThrow(fluid_spacing > 0 && density > 0,
+    return make_quadrature_coupling_points(
+      solid,
+      std::vector<double>(solid.get_triangulation().n_active_cells(), fluid_spacing),
+      density);
+  }
+
+
+
+  template <int dim>
+  QuadratureCouplingPoints<dim>
+  make_quadrature_coupling_points(const solid::LagrangianSolid<dim> &solid,
+                                  const std::vector<double>         &fluid_spacing,
+                                  const double                       density)
+  {
+    AssertDimension(fluid_spacing.size(), solid.get_triangulation().n_active_cells());
+    AssertThrow(*std::min_element(fluid_spacing.begin(), fluid_spacing.end()) > 0 &&
+                  density > 0,
                 ExcMessage("the fluid spacing and the point density must be positive"));
     const auto        &dof_handler = solid.get_dof_handler();
     const auto        &fe          = dof_handler.get_fe();
@@ -34,15 +50,16 @@ namespace ifem
     std::vector<std::vector<std::pair<unsigned int, double>>> rows;
     std::vector<double>                                       weights;
     std::vector<types::global_dof_index>                      dofs(fe.n_dofs_per_cell());
+    unsigned int                                              cell_index = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
-        const auto box    = cell->bounding_box();
-        double     extent = 0;
+        const double h      = fluid_spacing[cell_index++];
+        const auto   box    = cell->bounding_box();
+        double       extent = 0;
         for (unsigned int d = 0; d < dim; ++d)
           extent = std::max(extent, box.side_length(d));
-        const unsigned int n     = std::max(fewest,
-                                        static_cast<unsigned int>(
-                                          std::ceil(density * extent / fluid_spacing - 1e-9)));
+        const unsigned int n =
+          std::max(fewest, static_cast<unsigned int>(std::ceil(density * extent / h - 1e-9)));
         result.min_per_direction = std::min(result.min_per_direction, n);
         result.max_per_direction = std::max(result.max_per_direction, n);
         auto &values             = fe_values[n];
@@ -76,5 +93,13 @@ namespace ifem
   template QuadratureCouplingPoints<3>
   make_quadrature_coupling_points(const solid::LagrangianSolid<3> &,
                                   const double,
+                                  const double);
+  template QuadratureCouplingPoints<2>
+  make_quadrature_coupling_points(const solid::LagrangianSolid<2> &,
+                                  const std::vector<double> &,
+                                  const double);
+  template QuadratureCouplingPoints<3>
+  make_quadrature_coupling_points(const solid::LagrangianSolid<3> &,
+                                  const std::vector<double> &,
                                   const double);
 } // namespace ifem

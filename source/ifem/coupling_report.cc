@@ -1,3 +1,4 @@
+#include <deal.II/numerics/rtree.h>
 #include <deal.II/base/mpi.h>
 
 #include <ifem/ifem/coupling_report.h>
@@ -24,6 +25,37 @@ namespace ifem
           hi             = std::max(hi, h);
         }
     return {Utilities::MPI::min(lo, comm), Utilities::MPI::max(hi, comm)};
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  fluid_spacing_at_solid_cells(const Triangulation<dim> &fluid_tria,
+                               const Triangulation<dim> &solid_tria,
+                               const unsigned int        degree,
+                               const MPI_Comm            comm)
+  {
+    namespace bgi = boost::geometry::index;
+    std::vector<std::pair<BoundingBox<dim>, double>> boxes;
+    for (const auto &cell : fluid_tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        boxes.emplace_back(cell->bounding_box(), cell->minimum_vertex_distance() / degree);
+    const auto          tree = pack_rtree(boxes);
+    std::vector<double> spacing;
+    for (const auto &cell : solid_tria.active_cell_iterators())
+      {
+        double h = std::numeric_limits<double>::max();
+        for (auto it = tree.qbegin(bgi::intersects(cell->center())); it != tree.qend(); ++it)
+          h = std::min(h, it->second);
+        spacing.push_back(h);
+      }
+    Utilities::MPI::min(spacing, comm, spacing);
+    const double smallest = node_spacing_range(fluid_tria, degree, comm).first;
+    for (auto &h : spacing)
+      if (h == std::numeric_limits<double>::max())
+        h = smallest;
+    return spacing;
   }
 
 
@@ -213,6 +245,16 @@ namespace ifem
   node_spacing_range(const Triangulation<2> &, const unsigned int, const MPI_Comm);
   template std::pair<double, double>
   node_spacing_range(const Triangulation<3> &, const unsigned int, const MPI_Comm);
+  template std::vector<double>
+  fluid_spacing_at_solid_cells(const Triangulation<2> &,
+                               const Triangulation<2> &,
+                               const unsigned int,
+                               const MPI_Comm);
+  template std::vector<double>
+  fluid_spacing_at_solid_cells(const Triangulation<3> &,
+                               const Triangulation<3> &,
+                               const unsigned int,
+                               const MPI_Comm);
   template TrilinosWrappers::MPI::Vector
   boundary_marks(const fluid::NavierStokes<2> &, const coupling::CouplingOperator<2> &);
   template TrilinosWrappers::MPI::Vector

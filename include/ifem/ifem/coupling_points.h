@@ -4,6 +4,7 @@
 #include <ifem/solid/lagrangian_solid.h>
 
 #include <memory>
+#include <vector>
 
 namespace ifem
 {
@@ -28,5 +29,16 @@ namespace ifem
   QuadratureCouplingPoints<dim>
   make_quadrature_coupling_points(const solid::LagrangianSolid<dim> &solid,
                                   const double                       fluid_spacing,
+                                  const double                       density);
+
+  /**
+   * The same with the fluid's spacing given per active cell of the solid (in the order of
+   * its active cells; fluid_spacing_at_solid_cells()): each cell gets the points its own
+   * spacing asks for.
+   */
+  template <int dim>
+  QuadratureCouplingPoints<dim>
+  make_quadrature_coupling_points(const solid::LagrangianSolid<dim> &solid,
+                                  const std::vector<double>         &fluid_spacing,
                                   const double                       density);
 } // namespace ifem

@@ -12,6 +12,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ifem
 {
@@ -23,6 +24,20 @@ namespace ifem
   node_spacing_range(const Triangulation<dim> &tria,
                      const unsigned int        degree,
                      const MPI_Comm            comm);
+
+  /**
+   * The fluid's node spacing (minimum vertex distance / @p degree) at the centre of each
+   * active cell of @p solid_tria (in the order of its active cells, reference
+   * configuration): the smallest over the fluid cells of @p fluid_tria whose bounding box
+   * holds the centre; where none does (a centre outside the fluid), the fluid's smallest.
+   * Collective (the fluid's cells are each rank's owned ones; the solid is replicated).
+   */
+  template <int dim>
+  std::vector<double>
+  fluid_spacing_at_solid_cells(const Triangulation<dim> &fluid_tria,
+                               const Triangulation<dim> &solid_tria,
+                               const unsigned int        degree,
+                               const MPI_Comm            comm);
 
   /**
    * 1 on the DoFs of the fluid's boundary faces (where the velocity is usually
