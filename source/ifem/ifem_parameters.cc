@@ -108,8 +108,9 @@ namespace ifem
         "projection onto the nodes, is applied exactly, but its factored form has the dense "
         "M^-1. The preconditioner's factorisation takes instead the first terms of M^-1 = "
         "sum_i (I - M_L^-1 M)^i M_L^-1 (M_L the lumped M): this many after the first; 0: "
-        "M_L^-1 alone. More terms: fewer GMRES iterations, more entries in the "
-        "factorisation (doc/ifem.md has the counts measured on the leaflet).",
+        "M_L^-1 alone. More terms: fewer GMRES iterations, but wider rows of the "
+        "preconditioner's added operator and many more entries to factorise: on "
+        "Turek-Hron's Q2 flag 1.7e7 at 0, 6.3e7 at 1, 2.2e8 at 3 (doc/ifem.md).",
         Patterns::Integer(0, 20));
       prm.add_parameter(
         "Tangent update tolerance",

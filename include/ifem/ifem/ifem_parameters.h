@@ -41,7 +41,7 @@ namespace ifem
      * Gauss points, semi-implicit: the terms of the series for the points' M^-1 beyond
      * M_L^-1 in the preconditioner's form of the added operator (ImmersedSolidOperator).
      */
-    unsigned int point_mass_inverse_terms = 3;
+    unsigned int point_mass_inverse_terms = 0;
     /** Which mass matrix carries the excess inertia (Inertia mass). */
     InertiaMass inertia_mass = InertiaMass::automatic;
     /** Subtract the artificial fluid's viscous stress inside the solid (Eq. 23a). */

@@ -48,7 +48,7 @@ namespace ifem
      */
     ImmersedSolidOperator(const coupling::CouplingOperator<dim> &coupling,
                           const solid::LagrangianSolid<dim>     &solid,
-                          const unsigned int                     mass_inverse_terms = 3);
+                          const unsigned int                     mass_inverse_terms = 0);
 
     /**
      * C = dt K + diag(@p diagonal) + @p mass_factor M, K and @p diagonal per solid DoF, M
