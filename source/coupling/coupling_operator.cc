@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
 
 #include <deal.II/particles/data_out.h>
 
@@ -175,7 +176,69 @@ namespace ifem
       if (first != 0)
         for (auto &p : particles)
           p.set_id(p.get_id() - first);
+      if (particles.n_global_particles() < points.size())
+        insert_lost_particles(points);
       check_all_particles_found(points);
+    }
+
+
+
+    template <int dim>
+    void
+    CouplingOperator<dim>::insert_lost_particles(const std::vector<Point<dim>> &points)
+    {
+      // Where curved cells meet across a hanging face, the coarse face and the two finer
+      // ones are different curves (each cell's mapping follows the manifold at its own
+      // points), so a point may lie in a sliver between them, in no cell by deal.II's test
+      // (Turek-Hron's flag at S2 near the cylinder's refined shells: a point 3e-5 of its
+      // cell's size outside the finer cell, and outside the coarser one too). Such a point
+      // goes to the owned cell found with a tolerance of 1e-4 in reference coordinates, by
+      // the lowest rank that finds one.
+      std::vector<unsigned int> local_ids;
+      for (const auto &p : particles)
+        local_ids.push_back(p.get_id());
+      std::vector<char> found(points.size(), 0);
+      for (const auto &ids : Utilities::MPI::all_gather(communicator, local_ids))
+        for (const auto id : ids)
+          found[id] = 1;
+      const auto                 &tria = dof_handler.get_triangulation();
+      const GridTools::Cache<dim> cache(
+        tria, cartesian ? static_cast<const Mapping<dim> &>(cartesian_mapping) : mapping);
+      const unsigned int        rank = Utilities::MPI::this_mpi_process(communicator);
+      std::vector<unsigned int> mine; // (point, rank that has it) of the lost points
+      std::vector<std::pair<typename Triangulation<dim>::active_cell_iterator, Point<dim>>>
+        cells;
+      for (unsigned int i = 0; i < points.size(); ++i)
+        if (!found[i])
+          {
+            try
+              {
+                const auto [cell, reference] =
+                  GridTools::find_active_cell_around_point(cache, points[i], {}, {}, 1e-4);
+                if (cell.state() == IteratorState::valid && cell->is_locally_owned())
+                  {
+                    mine.push_back(i);
+                    cells.emplace_back(cell, reference);
+                  }
+              }
+            catch (...)
+              {
+                // not near any cell of this rank
+              }
+          }
+      // one rank per point: the lowest of those that found it
+      std::vector<unsigned int> owner(points.size(), numbers::invalid_unsigned_int);
+      const auto                all_mine = Utilities::MPI::all_gather(communicator, mine);
+      for (unsigned int r = all_mine.size(); r-- > 0;)
+        for (const auto i : all_mine[r])
+          owner[i] = r;
+      for (unsigned int k = 0; k < mine.size(); ++k)
+        if (owner[mine[k]] == rank)
+          particles.insert_particle(Particles::Particle<dim>(points[mine[k]],
+                                                             cells[k].second,
+                                                             mine[k]),
+                                    cells[k].first);
+      particles.update_cached_numbers();
     }
 
 

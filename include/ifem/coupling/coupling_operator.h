@@ -195,6 +195,13 @@ namespace ifem
       /** (Re)inserts all points as particles by a global search. */
       void
       insert(const std::vector<Point<dim>> &points);
+      /**
+       * After insert()'s global search: each of @p points that no rank found is given to
+       * an owned cell within a tolerance of 1e-4 in reference coordinates (the sliver
+       * between curved cells across a hanging face), if there is one.
+       */
+      void
+      insert_lost_particles(const std::vector<Point<dim>> &points);
       /** Stops the run, naming the first point that is not a particle of any rank. */
       void
       check_all_particles_found(const std::vector<Point<dim>> &points);
