@@ -205,7 +205,7 @@ namespace ifem
       const GridTools::Cache<dim> cache(
         tria, cartesian ? static_cast<const Mapping<dim> &>(cartesian_mapping) : mapping);
       const unsigned int        rank = Utilities::MPI::this_mpi_process(communicator);
-      std::vector<unsigned int> mine; // (point, rank that has it) of the lost points
+      std::vector<unsigned int> mine; // the lost points this rank found in an owned cell
       std::vector<std::pair<typename Triangulation<dim>::active_cell_iterator, Point<dim>>>
         cells;
       for (unsigned int i = 0; i < points.size(); ++i)
