@@ -3,6 +3,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/time_steps.h>
 #include <ifem/base/step_agreement.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/app/fluid_scene.h>
@@ -231,8 +232,7 @@ namespace ifem
     FluidScene<dim>::run_steps(Run &run, const double dt, Timer &wall_clock, TimerOutput &timer)
     {
       fluid::NavierStokes<dim> &fluid = *run.fluid;
-      const unsigned int        n_steps =
-        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+      const unsigned int n_steps      = TimeSteps::count(scene.end_time - scene.start_time, dt);
       // a failed step is undone on every rank together (StepAgreement)
       StepAgreement agreement(mpi_communicator, scene.agreement_timeout, scene.fault_injection);
       // the fluid starts at the scene's start time
@@ -241,9 +241,8 @@ namespace ifem
           // the last step ends at the end time; it keeps dt (and a factorisation)
           // when it differs from dt by round-off only
           const double remaining = scene.end_time - fluid.time();
-          const double used_dt =
-            (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
-          unsigned int its = 0;
+          const double used_dt   = step == n_steps ? TimeSteps::last(remaining, dt) : dt;
+          unsigned int its       = 0;
           {
             const auto         start = fluid.get_state();
             std::ostringstream label;

@@ -4,6 +4,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/time_steps.h>
 #include <ifem/base/parsed_function.h>
 #include <ifem/base/step_agreement.h>
 #include <ifem/coupling/coupling_operator.h>
@@ -522,10 +523,9 @@ namespace ifem
         }
       // the steps to the end from where the run starts (a resumed run may take another
       // time step than the checkpoint's: Checkpoint/Allow another time step)
-      const double       from  = scene.resume ? solver.time() : scene.start_time;
-      const double       to_go = std::max(scene.end_time - from, 0.);
-      const unsigned int n_steps =
-        first_step - 1 + static_cast<unsigned int>(std::ceil(to_go / dt - 1e-9));
+      const double       from    = scene.resume ? solver.time() : scene.start_time;
+      const double       to_go   = std::max(scene.end_time - from, 0.);
+      const unsigned int n_steps = first_step - 1 + TimeSteps::count(to_go, dt);
       // a checkpoint past the end leaves nothing to run (and no steps to time)
       if (from > scene.end_time + 1e-9 * dt)
         {
@@ -624,8 +624,7 @@ namespace ifem
           for (unsigned int step = first_step; step <= n_steps; ++step)
             {
               const double remaining = scene.end_time - solver.time();
-              const double used_dt =
-                (step == n_steps && std::abs(remaining - dt) > 1e-9 * dt) ? remaining : dt;
+              const double used_dt   = step == n_steps ? TimeSteps::last(remaining, dt) : dt;
               {
                 const auto         start = solver.get_state();
                 std::ostringstream label;

@@ -1,6 +1,7 @@
 #include <deal.II/base/timer.h>
 
 #include <ifem/base/input_error.h>
+#include <ifem/base/time_steps.h>
 #include <ifem/base/step_agreement.h>
 #include <ifem/app/scene_output.h>
 #include <ifem/app/solid_scene.h>
@@ -217,9 +218,8 @@ namespace ifem
       }
       run.record(solid.time);
       run.write(solid.time, solid_parameters.degree);
-      const double       dt = scene.time_step;
-      const unsigned int n_steps =
-        static_cast<unsigned int>(std::ceil((scene.end_time - scene.start_time) / dt - 1e-9));
+      const double       dt      = scene.time_step;
+      const unsigned int n_steps = TimeSteps::count(scene.end_time - scene.start_time, dt);
       for (unsigned int step = 1; step <= n_steps; ++step)
         {
           unsigned int its = 0;
